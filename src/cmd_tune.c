@@ -74,6 +74,7 @@ typedef struct tune {
 	const char *withs[MAXL];
 	int nwiths;
 	int quick;
+	char cmdline[512];        /* how the gains were made, for the file's header */
 } tune;
 
 static void usage(FILE *f)
@@ -201,16 +202,18 @@ static int find_loop(const tune *t, const char *name)
 
 /* The default horizon of the cost: a few times the loop's expected time
  * constant (attitude and sideslip fast, path and speed slower, heading
- * slowest). */
+ * slowest; bank by the rudder alone, through the dihedral effect, slower
+ * than by the ailerons). */
 static double default_horizon(const aqtg_loop_info *li)
 {
-	static const struct { const char *m; double h; } tab[] = {
-		{ "phi", 10 }, { "beta", 10 }, { "theta", 10 }, { "gamma", 20 },
-		{ "ias", 30 }, { "cas", 30 }, { "tas", 30 }, { "psi", 30 }, { "h", 40 },
+	static const struct { const char *m, *c; double h; } tab[] = {
+		{ "phi", "pedal", 20 }, { "phi", NULL, 10 }, { "beta", NULL, 10 },
+		{ "theta", NULL, 10 }, { "gamma", NULL, 20 }, { "ias", NULL, 30 },
+		{ "cas", NULL, 30 }, { "tas", NULL, 30 }, { "psi", NULL, 30 }, { "h", NULL, 40 },
 	};
 
 	for (size_t i = 0; i < sizeof tab / sizeof tab[0]; i++)
-		if (!strcmp(li->measure, tab[i].m))
+		if (!strcmp(li->measure, tab[i].m) && (!tab[i].c || !strcmp(li->command, tab[i].c)))
 			return tab[i].h;
 	return 20;
 }
@@ -332,6 +335,8 @@ static int setup_loops(tune *t, const char *const *sel, int nsel, aqtg_err *e)
 					  "unknown loop '%s'", l->info.name, l->info.command);
 		aqtg_tune_opts_default(&l->o);
 		l->o.horizon = default_horizon(&l->info);
+		l->o.use_ki = l->info.structure == AQTG_PID_FULL || l->info.structure == AQTG_PID_PI;
+		l->o.use_kd = l->info.structure == AQTG_PID_FULL || l->info.structure == AQTG_PID_PD;
 		l->o.tf = l->info.filter_time > 0 ? l->info.filter_time : AQTG_PID_DEFAULT_FILTER;
 		l->o.derivative_on = l->info.derivative_on;
 		if (l->inner >= 0)
@@ -575,14 +580,16 @@ static int tune_all(tune *t, aqtg_err *e)
 
 static int ev_good(const tloop *l, const aqtg_tune_eval *ev)
 {
-	return ev->stable && ev->gm_db >= l->o.gm_min_db - 1e-6 && ev->pm_deg >= l->o.pm_min_deg - 1e-6;
+	return ev->stable && ev->gm_db >= l->o.gm_min_db - 1e-6 && ev->pm_deg >= l->o.pm_min_deg - 1e-6 &&
+	       ev->zeta >= ev->zeta_req - 1e-3;
 }
 
 static void print_ev(const char *label, const aqtg_tune_eval *ev, const tloop *l)
 {
-	printf("    %-24s J %8.4g  %-8s GM %6.1f dB  PM %6.1f deg  overshoot %5.1f %%  "
-	       "settling %6.2f s%s\n", label, ev->J, ev->stable ? "stable" : "UNSTABLE",
-	       ev->gm_db, ev->pm_deg, ev->overshoot, ev->settling,
+	printf("    %-24s J %8.4g  %-8s GM %6.1f dB  PM %6.1f deg  zeta %4.2f (%4.2f)  "
+	       "overshoot %5.1f %%  settling %6.2f s%s\n", label, ev->J,
+	       ev->stable ? "stable" : "UNSTABLE", ev->gm_db, ev->pm_deg, ev->zeta, ev->zeta_req,
+	       ev->overshoot, ev->settling,
 	       ev_good(l, ev) ? "" : ev->stable ? "  (margins short)" : "");
 }
 
@@ -663,11 +670,38 @@ static const char *measure_unit(const tune *t, const tloop *l)
 	       iy >= 0 ? aqtg_model_var(t->s.m, AQTG_VY, (size_t)iy)->units : "1";
 }
 
+/* YAML has its own spelling of infinity. */
+static void yaml_num(FILE *f, const char *key, double v)
+{
+	if (isinf(v))
+		fprintf(f, ", %s: %s.inf", key, v < 0 ? "-" : "");
+	else if (isnan(v))
+		fprintf(f, ", %s: .nan", key);
+	else
+		fprintf(f, ", %s: %.4g", key, v);
+}
+
+/* One point of the map as a flow mapping: provenance as data. */
 static void yaml_ev(FILE *f, const char *label, const aqtg_tune_eval *ev)
 {
-	fprintf(f, " %s: J %.4g, %s, GM %.1f dB, PM %.1f deg, overshoot %.1f %%, settling %.2f s;",
-		label, ev->J, ev->stable ? "stable" : "UNSTABLE", ev->gm_db, ev->pm_deg,
-		ev->overshoot, ev->settling);
+	fprintf(f, "        - {point: \"%s\"", label);
+	yaml_num(f, "cost_s", ev->J);
+	fprintf(f, ", stable: %s", ev->stable ? "true" : "false");
+	yaml_num(f, "gain_margin_db", ev->gm_db);
+	yaml_num(f, "phase_margin_deg", ev->pm_deg);
+	yaml_num(f, "damping", ev->zeta);
+	yaml_num(f, "damping_required", ev->zeta_req);
+	yaml_num(f, "overshoot_percent", ev->overshoot);
+	yaml_num(f, "settling_s", ev->settling);
+	fprintf(f, "}\n");
+}
+
+static int design_in_map(const tune *t)
+{
+	for (int k = 0; k < t->npts; k++)
+		if (!strcmp(t->pts[k].label, t->design_pt.label))
+			return 1;
+	return 0;
 }
 
 static int write_gains(const tune *t, const char *path, aqtg_err *e)
@@ -679,13 +713,14 @@ static int write_gains(const tune *t, const char *path, aqtg_err *e)
 	if (!f)
 		return aqtg_error(e, AQTG_EIO, "%s: cannot write", path);
 	strftime(date, sizeof date, "%Y-%m-%d", gmtime(&now));
-	fprintf(f, "# Autopilot gains of %s identified by aqtg tune (format: aqtg-controllers(5)).\n",
-		aqtg_aircraft_name(t->s.ac));
+	fprintf(f, "# Autopilot gains of %s identified by aqtg tune (format: aqtg-controllers(5)).\n"
+		"# Written by: %s\n", aqtg_aircraft_name(t->s.ac), t->cmdline);
 	fprintf(f, "kind: gains\naircraft: %s\n", aqtg_aircraft_name(t->s.ac));
 	fprintf(f, "source: \"aqtg tune %s, %s: the thesis's cost J = int |y_step - 1| dt + "
 		"int |y_impulse| dt on the linearised aircraft, NLopt DIRECT-L then BOBYQA, "
-		"gain margin >= 6 dB, phase margin >= 45 deg, minimising the worst point of the "
-		"map\"\n", PACKAGE_VERSION, date);
+		"gain margin >= 6 dB, phase margin >= 45 deg, damping of the modes the loop moves "
+		">= %.2f (or %.0f %% of the aircraft's own, if less), minimising the worst point of "
+		"the map\"\n", PACKAGE_VERSION, date, AQTG_TUNE_ZETA_MIN, 100 * AQTG_TUNE_ZETA_KEEP);
 	fprintf(f, "notes: \"design point: %s; map:", t->design_pt.label);
 	for (int k = 0; k < t->npts; k++)
 		fprintf(f, " %s%s%s", t->pts[k].label, t->pts[k].trimmed ? "" : " (no trim)",
@@ -703,13 +738,15 @@ static int write_gains(const tune *t, const char *path, aqtg_err *e)
 		fprintf(f, "    source: \"aqtg tune %s, %s, designed at %s (horizon %g s), "
 			"gains for the worst map point\"\n", PACKAGE_VERSION, date,
 			t->design_pt.label, l->o.horizon);
-		fprintf(f, "    notes: \"");
-		yaml_ev(f, t->design_pt.label, &l->ev_design);
+		fprintf(f, "    tuning:\n      design: \"%s\"\n      horizon: %g s\n"
+			"      worst_cost: %.4g s\n      design_optimum: {kp: %.6g, ki: %.6g, kd: %.6g}\n"
+			"      map:\n", t->design_pt.label, l->o.horizon, l->worst, l->g_design[0],
+			l->g_design[1], l->g_design[2]);
+		if (!design_in_map(t))
+			yaml_ev(f, t->design_pt.label, &l->ev_design);
 		for (int k = 0; k < t->npts; k++)
 			if (l->ok[k])
 				yaml_ev(f, t->pts[k].label, &l->ev[k]);
-		fprintf(f, " design-point optimum kp %.6g ki %.6g kd %.6g\"\n", l->g_design[0],
-			l->g_design[1], l->g_design[2]);
 	}
 	if (fclose(f) != 0)
 		return aqtg_error(e, AQTG_EIO, "%s: write failed", path);
@@ -742,6 +779,8 @@ static int write_point(aqtg_h5w *w, const tloop *l, const aqtg_tune_plant *p,
 	    (rc = aqtg_h5w_attr_int(w, NULL, "stable", ev->stable, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "gain_margin_db", ev->gm_db, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "phase_margin_deg", ev->pm_deg, e)) == 0 &&
+	    (rc = aqtg_h5w_attr_double(w, NULL, "damping", ev->zeta, e)) == 0 &&
+	    (rc = aqtg_h5w_attr_double(w, NULL, "damping_required", ev->zeta_req, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "overshoot_percent", ev->overshoot, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "settling_s", ev->settling, e)) == 0 &&
 	    (rc = aqtg_h5w_time(w, buf, NRESP, "s", "time after the step or impulse", e)) == 0 &&
@@ -896,6 +935,9 @@ int aqtg_cmd_tune(int argc, char **argv)
 	}
 	t.s.aircraft_path = argv[optind];
 	t.s.condition = t.design;
+	for (int i = 0, n = 0; i < argc && n < (int)sizeof t.cmdline; i++)
+		n += snprintf(t.cmdline + n, sizeof t.cmdline - (size_t)n, "%s%s", i ? " " : "aqtg ",
+			      argv[i]);
 	if ((rc = aqtg_session_open(&t.s, &e)) < 0 || (rc = load_controllers(&t, cpath, &e)) < 0 ||
 	    (rc = setup_loops(&t, sel, nsel, &e)) < 0 || (rc = make_points(&t, &e)) < 0 ||
 	    (rc = tune_all(&t, &e)) < 0)

@@ -36,7 +36,8 @@ loops:
     limits: [-25 deg, 25 deg]
     wrap: true
     anti_windup: back_calculation
-    notes: "the bank limit: the thesis's saturation of the bank command (value not given there); 25 deg stays below the 30 deg of a rate-one turn at cruise speed and inside the 20-30 deg of the roll tests"
+    structure: P
+    notes: "structure P: proportional only, as the thesis's heading loop (Table 5: Ki = Kd = 0); a heading is held without an integrator because the bank loop under it integrates, and an integral term here only adds a slow oscillation of heading and bank that aqtg tune's damping rule then has to fight.  The bank limit: the thesis's saturation of the bank command (value not given there); 25 deg stays below the 30 deg of a rate-one turn at cruise speed and inside the 20-30 deg of the roll tests"
 
   - name: beta_pedal
     description: "sideslip -> pedal: keeps the sideslip at zero with the rudder"

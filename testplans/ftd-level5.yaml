@@ -3,7 +3,7 @@
 # Seneca II, each flown as QTG.md describes the test.  The tests and their
 # conditions are the thesis's Table 1, the loops its Table 3 (checked against
 # what each Part 60 procedure holds), the gains those of
-# aircraft/pa34/gains.yaml.  Amplitudes and durations that the regulation
+# aircraft/pa34/gains.yaml (identified by aqtg tune).  Amplitudes and durations that the regulation
 # leaves open are chosen here and say so in their notes.
 #
 # No flight-test data exist for this aircraft, so the cases are judged, as a

@@ -1,71 +1,103 @@
-# Autopilot gains of the Piper PA-34-200T Seneca II for the loops of testplans/controllers.yaml
-# (format: aqtg-controllers(5), section GAINS).  A starting point from the thesis;
-# a later issue replaces them with gains identified on this aircraft.
+# Autopilot gains of pa34 identified by aqtg tune (format: aqtg-controllers(5)).
+# Written by: aqtg tune -o aircraft/pa34/gains.yaml aircraft/pa34
 kind: gains
 aircraft: pa34
-source: "thesis Table 5 (Applied controller gains), converted to aqtg's conventions as the notes say"
-notes: >-
-  Conversion of the thesis's Table 5 (units not stated there).
-  (1) Signs: aqtg's error is reference minus measurement; column +1 is full
-  forward (nose down), pedal +1 is right pedal forward (nose right).  Every
-  loop must oppose its error: too fast needs the column aft (negative), too
-  steep a path the column forward, too much right bank the wheel or the pedal
-  to the left, positive sideslip the right pedal.  The thesis's V and gamma
-  loops and its two pedal loops have the opposite signs (its column is positive
-  aft, its pedal positive for trailing edge left, the usual rudder sign), so
-  those four change sign; bank -> wheel and heading -> bank keep theirs.
-  (2) Units: the thesis flew angles in rad and speeds in m/s (its heading
-  gain of 1 is "1 deg of bank per deg of heading", dimensionless), and its
-  model took the surface deflections (delta_e, delta_a, delta_r, rad) from the
-  pilot controls; its gains are read here as rad of surface per unit of error
-  and divided by this aircraft's mean surface travel per unit of pilot control
-  (the mean of the two half-ranges of the elevator, aileron and rudder tables
-  of aircraft.yaml), which gives column, wheel and pedal per unit of error.
-  Read instead as pilot-control units directly, the gains fly too, but the
-  bank loop is then so soft that the heading cascade hunts at +-10 deg of bank
-  at 90 KIAS; with the surface reading every loop settles in the checks of
-  tests/unit/test_closedloop.c and at 80-140 KIAS.
-  (3) Derivative filter: 0.1 s (aqtg's default), which the thesis does not give.
+source: "aqtg tune 0.1.0, 2026-12-12: the thesis's cost J = int |y_step - 1| dt + int |y_impulse| dt on the linearised aircraft, NLopt DIRECT-L then BOBYQA, gain margin >= 6 dB, phase margin >= 45 deg, damping of the modes the loop moves >= 0.19 (or 80 % of the aircraft's own, if less), minimising the worst point of the map"
+notes: "design point: cruise; map: climb, cruise, approach"
 loops:
   ias_column:
-    kp: 0.09843
-    ki: 0.01438
-    kd: 0.1685
+    kp: 0.298729
+    ki: 0.0105504
+    kd: 0.228705
     error_unit: m/s
-    source: "thesis Table 5, V -> column: Kp -0.0438, Ki -0.0064, Kd -0.075"
-    notes: "sign changed; mean elevator travel 0.4450 rad per unit (0.4886, 0.4013)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 30 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 30 s
+      worst_cost: 2.721 s
+      design_optimum: {kp: 0.388669, ki: 0.00727442, kd: 0.343999}
+      map:
+        - {point: "climb", cost_s: 2.335, stable: true, gain_margin_db: 8.339, phase_margin_deg: 45.09, damping: 0.232, damping_required: 0.19, overshoot_percent: 9.028, settling_s: 4.785}
+        - {point: "cruise", cost_s: 2.721, stable: true, gain_margin_db: 12.53, phase_margin_deg: 58.31, damping: 0.3498, damping_required: 0.19, overshoot_percent: 14.67, settling_s: 5.16}
+        - {point: "approach", cost_s: 2.581, stable: true, gain_margin_db: 10.22, phase_margin_deg: 60.72, damping: 0.2826, damping_required: 0.19, overshoot_percent: 9.232, settling_s: 4.89}
   phi_wheel:
-    kp: 0.9933
-    ki: 0.218
-    kd: 0.1044
+    kp: 11.4578
+    ki: 0.213538
+    kd: 2.75224
     error_unit: rad
-    source: "thesis Table 5, bank -> wheel: Kp 0.39, Ki 0.0856, Kd 0.041"
-    notes: "sign kept; mean aileron travel 0.3926 rad per unit (0.5235, 0.2617)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 10 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 10 s
+      worst_cost: 1.627 s
+      design_optimum: {kp: 11.4543, ki: 0.213754, kd: 1.85222}
+      map:
+        - {point: "climb", cost_s: 1.627, stable: true, gain_margin_db: .inf, phase_margin_deg: 63.54, damping: 0.265, damping_required: 0.1562, overshoot_percent: 2.272, settling_s: 4.11}
+        - {point: "cruise", cost_s: 1.405, stable: true, gain_margin_db: .inf, phase_margin_deg: 56.8, damping: 0.2205, damping_required: 0.1457, overshoot_percent: 0.5613, settling_s: 1.585}
+        - {point: "approach", cost_s: 1.538, stable: true, gain_margin_db: .inf, phase_margin_deg: 62.16, damping: 0.2495, damping_required: 0.1422, overshoot_percent: 0.7872, settling_s: 2.38}
   psi_phi:
-    kp: 1
+    kp: 1.241
     ki: 0
     kd: 0
     error_unit: rad
-    source: "thesis Table 5, heading -> bank: Kp 1, Ki 0, Kd 0"
-    notes: "sign kept; a bank command in rad per rad of heading error: no surface, no scaling"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 30 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 30 s
+      worst_cost: 7.645 s
+      design_optimum: {kp: 3.94246, ki: 0, kd: 0}
+      map:
+        - {point: "climb", cost_s: 5.172, stable: true, gain_margin_db: 9.618, phase_margin_deg: 82.68, damping: 0.1895, damping_required: 0.19, overshoot_percent: 0, settling_s: 15.39}
+        - {point: "cruise", cost_s: 7.645, stable: true, gain_margin_db: 17.21, phase_margin_deg: 83.92, damping: 0.2196, damping_required: 0.1764, overshoot_percent: 0, settling_s: 24.07}
+        - {point: "approach", cost_s: 5.618, stable: true, gain_margin_db: 11.44, phase_margin_deg: 81.5, damping: 0.2121, damping_required: 0.19, overshoot_percent: 0, settling_s: 15.95}
   beta_pedal:
-    kp: -4.245
-    ki: -0.1061
-    kd: 0
+    kp: -11.3799
+    ki: -7.67358
+    kd: -4.54117
     error_unit: rad
-    source: "thesis Table 5, sideslip -> pedal: Kp 2, Ki 0.05, Kd 0"
-    notes: "sign changed; mean rudder travel 0.4712 rad per unit (0.4712, 0.4712)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 10 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 10 s
+      worst_cost: 1.54 s
+      design_optimum: {kp: -10.7564, ki: -11.4185, kd: -3.54202}
+      map:
+        - {point: "climb", cost_s: 1.54, stable: true, gain_margin_db: .inf, phase_margin_deg: 49.76, damping: 0.6478, damping_required: 0.19, overshoot_percent: 2.869, settling_s: 1.61}
+        - {point: "cruise", cost_s: 1.54, stable: true, gain_margin_db: .inf, phase_margin_deg: 46.76, damping: 0.4839, damping_required: 0.19, overshoot_percent: 0, settling_s: 2.685}
+        - {point: "approach", cost_s: 1.539, stable: true, gain_margin_db: .inf, phase_margin_deg: 50.58, damping: 0.6347, damping_required: 0.19, overshoot_percent: 0.001337, settling_s: 2.225}
   gamma_column:
-    kp: -1.548
-    ki: -1.485
-    kd: 0
+    kp: -3.98477
+    ki: -1.31233
+    kd: -1.26112
     error_unit: rad
-    source: "thesis Table 5, flight-path angle -> column: Kp 0.689, Ki 0.661, Kd 0"
-    notes: "sign changed; mean elevator travel 0.4450 rad per unit (0.4886, 0.4013)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 20 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 20 s
+      worst_cost: 3.002 s
+      design_optimum: {kp: -5.25677, ki: -1.33328, kd: -0.856236}
+      map:
+        - {point: "climb", cost_s: 3.002, stable: true, gain_margin_db: 9.655, phase_margin_deg: 45.11, damping: 0.2214, damping_required: 0.19, overshoot_percent: 14.49, settling_s: .inf}
+        - {point: "cruise", cost_s: 2.744, stable: true, gain_margin_db: 11.05, phase_margin_deg: 84.31, damping: 0.2565, damping_required: 0.19, overshoot_percent: 13.05, settling_s: .inf}
+        - {point: "approach", cost_s: 3.002, stable: true, gain_margin_db: 11.65, phase_margin_deg: 66.91, damping: 0.2719, damping_required: 0.19, overshoot_percent: 11.79, settling_s: .inf}
   phi_pedal:
-    kp: 0.7811
-    ki: 0.1095
-    kd: 0.1314
+    kp: 0.251538
+    ki: 0.0265833
+    kd: 0.00615521
     error_unit: rad
-    source: "thesis Table 5, bank -> pedal: Kp -0.368, Ki -0.0516, Kd -0.0619"
-    notes: "sign changed; mean rudder travel 0.4712 rad per unit (0.4712, 0.4712)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 20 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 20 s
+      worst_cost: 6.705 s
+      design_optimum: {kp: 0.350413, ki: 0.01954, kd: 0}
+      map:
+        - {point: "climb", cost_s: 6.69, stable: true, gain_margin_db: 12.01, phase_margin_deg: 61.94, damping: 0.1562, damping_required: 0.1562, overshoot_percent: 19.39, settling_s: .inf}
+        - {point: "cruise", cost_s: 5.937, stable: true, gain_margin_db: 13.8, phase_margin_deg: 69.7, damping: 0.1565, damping_required: 0.1457, overshoot_percent: 11.05, settling_s: .inf}
+        - {point: "approach", cost_s: 6.705, stable: true, gain_margin_db: 13.5, phase_margin_deg: 71.66, damping: 0.1506, damping_required: 0.1422, overshoot_percent: 7.023, settling_s: .inf}

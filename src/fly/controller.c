@@ -109,6 +109,7 @@ aqtg_quantity aqtg_rate_quantity(aqtg_quantity q)
 
 static const char *const aw_names[] = { "back_calculation", "conditional", "none", NULL };
 static const char *const deriv_names[] = { "measurement", "error", NULL };
+static const char *const structure_names[] = { "PID", "P", "PI", "PD", NULL };
 
 static int read_schedule(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 {
@@ -185,7 +186,7 @@ static int read_loop(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 	static const char *const keys[] = {
 		"name", "description", "measure", "command", "reference", "around_trim",
 		"limits", "anti_windup", "tracking_time", "derivative", "derivative_filter",
-		"wrap", NULL
+		"wrap", "structure", NULL
 	};
 	const aqtg_ynode *v;
 	double zero = 0;
@@ -221,6 +222,8 @@ static int read_loop(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 			      &l->filter_time, e));
 	if ((v = aqtg_y_find(n, "wrap")))
 		TRY(aqtg_y_bool(v, &l->wrap, e));
+	if ((v = aqtg_y_find(n, "structure")))
+		TRY(aqtg_y_enum(v, structure_names, &l->structure, e));
 	return 0;
 }
 
@@ -376,6 +379,7 @@ void aqtg_controllers_info(const aqtg_controllers *c, size_t i, aqtg_loop_info *
 	out->filter_time = l->filter_time;
 	out->lower = l->lo.text;
 	out->upper = l->hi.text;
+	out->structure = l->structure;
 }
 
 /* ---- the gains file ---- */
@@ -383,7 +387,7 @@ void aqtg_controllers_info(const aqtg_controllers *c, size_t i, aqtg_loop_info *
 static int read_gain(const aqtg_ynode *n, aqtg_gain_def *g, aqtg_err *e)
 {
 	static const char *const keys[] = {
-		"kp", "ki", "kd", "error_unit", "command_unit", "derivative_filter", NULL
+		"kp", "ki", "kd", "error_unit", "command_unit", "derivative_filter", "tuning", NULL
 	};
 	const aqtg_ynode *v;
 	double zero = 0;

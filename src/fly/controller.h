@@ -53,6 +53,9 @@ const char *aqtg_controllers_description(const aqtg_controllers *c, size_t i);
 /* The index of the loop called name, or -1. */
 int aqtg_controllers_find(const aqtg_controllers *c, const char *name);
 
+/* The terms of the PID law a loop's tuning may use (structure:). */
+enum { AQTG_PID_FULL, AQTG_PID_P, AQTG_PID_PI, AQTG_PID_PD };
+
 /* What a loop is, as written (for aqtg tune). */
 typedef struct aqtg_loop_info {
 	const char *name;
@@ -62,6 +65,7 @@ typedef struct aqtg_loop_info {
 	int derivative_on;        /* AQTG_DERIV_* */
 	double filter_time;       /* s, 0 when the file does not give one */
 	const char *lower, *upper;/* the limits as written ("-25 deg"), NULL when none */
+	int structure;            /* AQTG_PID_* */
 } aqtg_loop_info;
 
 /* Fills *out for loop i (the strings belong to c). */

@@ -59,6 +59,7 @@ typedef struct aqtg_loop_def {
 	int derivative_on;        /* AQTG_DERIV_* */
 	double filter_time;       /* s, derivative filter time constant; 0: the gains' */
 	int wrap;                 /* the error is an angle, wrapped into (-pi, pi] */
+	int structure;            /* AQTG_PID_*: the terms aqtg tune may use */
 } aqtg_loop_def;
 
 struct aqtg_controllers {

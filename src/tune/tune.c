@@ -421,17 +421,38 @@ done:
 	return rc;
 }
 
+static int same_eig(double re, double im, double re2, double im2)
+{
+	return hypot(re - re2, im - im2) <= 1e-6 + 1e-5 * hypot(re, im);
+}
+
 /* Whether the closed-loop eigenvalue (re, im) is one of the plant's own,
  * left where it was by the loop. */
 static int is_fixed(const aqtg_tune_plant *p, double re, double im)
 {
+	for (size_t k = 0; p->ol_re && k < p->n; k++)
+		if (same_eig(re, im, p->ol_re[k], p->ol_im[k]))
+			return 1;
+	return 0;
+}
+
+/* The damping a moved eigenvalue must keep: the floor, or that of the
+ * plant's own eigenvalue nearest to it when that was less, so that a loop
+ * may leave a lightly damped mode as it found it but not make it worse,
+ * and an oscillation it creates is damped at least to the floor. */
+static double zeta_req(const aqtg_tune_plant *p, double re, double im, double floor)
+{
+	double best = INFINITY, z = floor;
+
 	for (size_t k = 0; p->ol_re && k < p->n; k++) {
 		double d = hypot(re - p->ol_re[k], im - p->ol_im[k]);
 
-		if (d <= 1e-6 + 1e-5 * hypot(re, im))
-			return 1;
+		if (d < best) {
+			best = d;
+			z = p->ol_im[k] == 0 ? 1 : -p->ol_re[k] / hypot(p->ol_re[k], p->ol_im[k]);
+		}
 	}
-	return 0;
+	return fmin(floor, AQTG_TUNE_ZETA_KEEP * fmax(z, 0));
 }
 
 static int stability(const aqtg_tune_plant *p, const aqtg_tune_plant *cl, double horizon,
@@ -444,12 +465,24 @@ static int stability(const aqtg_tune_plant *p, const aqtg_tune_plant *cl, double
 	if (!wr)
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
 	out->max_re = out->fixed_re = -INFINITY;
+	out->zeta = out->zeta_req = INFINITY;
 	if ((rc = eigenvalues(cl->A, n, wr, wi, e)) == 0)
 		for (size_t i = 0; i < n; i++) {
-			if (is_fixed(p, wr[i], wi[i]))
+			double z, zr;
+
+			if (is_fixed(p, wr[i], wi[i])) {
 				out->fixed_re = fmax(out->fixed_re, wr[i]);
-			else
-				out->max_re = fmax(out->max_re, wr[i]);
+				continue;
+			}
+			out->max_re = fmax(out->max_re, wr[i]);
+			if (wi[i] == 0)
+				continue;
+			z = -wr[i] / hypot(wr[i], wi[i]);
+			zr = zeta_req(p, wr[i], wi[i], AQTG_TUNE_ZETA_MIN);
+			if (!isfinite(out->zeta) || z - zr < out->zeta - out->zeta_req) {
+				out->zeta = z;
+				out->zeta_req = zr;
+			}
 		}
 	/* The aircraft diverging is not held by a loop that leaves it alone:
 	 * the modes the loop does not move count too. */
@@ -657,6 +690,8 @@ double aqtg_tune_penalised(const aqtg_tune_eval *ev, const aqtg_tune_opts *o)
 		c += PEN_MARGIN * (o->gm_min_db + GUARD_DB - ev->gm_db) / (o->gm_min_db + GUARD_DB);
 	if (ev->pm_deg < o->pm_min_deg + GUARD_DEG)
 		c += PEN_MARGIN * (o->pm_min_deg + GUARD_DEG - ev->pm_deg) / (o->pm_min_deg + GUARD_DEG);
+	if (ev->zeta < ev->zeta_req)
+		c += PEN_MARGIN * (ev->zeta_req - ev->zeta) / ev->zeta_req;
 	if (o->u_max > 0 && ev->u_peak > o->u_max)
 		c += PEN_MARGIN * (ev->u_peak - o->u_max) / o->u_max;
 	return c;

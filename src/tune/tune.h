@@ -41,6 +41,14 @@
 /* The slow-mode tolerance of aqtg_tune_eval.stable, times 1/horizon. */
 #define AQTG_TUNE_SLOW 0.02
 
+/* The damping ratio a loop must leave on an oscillatory mode it moves
+ * (unless the aircraft's own mode was less damped, which it must then not
+ * make worse): MIL-F-8785C's least Dutch roll damping for Level 1, Category
+ * A, the strictest of its oscillatory minima short of the short period's. */
+#define AQTG_TUNE_ZETA_MIN 0.19
+/* The part of a lightly damped mode's own damping that the loop must keep. */
+#define AQTG_TUNE_ZETA_KEEP 0.8
+
 /* A SISO plant x' = A x + b u, y = c x + d u.  Owned arrays (init/release). */
 typedef struct aqtg_tune_plant {
 	size_t n;                 /* states */
@@ -107,6 +115,10 @@ typedef struct aqtg_tune_eval {
 	double w_pc;         /* rad/s, the phase crossover of gm_db; NAN: none */
 	double pm_deg;       /* deg, the smallest phase margin over the gain crossovers; INFINITY: none */
 	double w_gc;         /* rad/s, the gain crossover of pm_deg; NAN: none */
+	double zeta;         /* the damping ratio of the oscillatory eigenvalue the loop moves
+	                      * that is furthest below its zeta_req; INFINITY: none oscillates */
+	double zeta_req;     /* the damping that eigenvalue must keep: AQTG_TUNE_ZETA_MIN, or
+	                      * that of the plant's own eigenvalue nearest to it if less */
 	double overshoot;    /* %, of the step response */
 	double settling;     /* s, 2 % band of the step response; INFINITY: not within the horizon */
 	double u_peak;       /* the largest |command| of the unit step response (command per

@@ -27,10 +27,14 @@ row=$("$AQTG" linearize "$top_srcdir/aircraft/pa34" cruise 2>/dev/null |
 check "  and its frequency, damping and time to half amplitude ($row)" \
 	grep -qF "phugoid & phugoid & $row & " "$tmp/a/small.tex"
 # The gains of the loop the phugoid case flies, as aircraft/pa34/gains.yaml
-# gives them: on the case's page and in the appendix.
+# gives them (to the report's four digits), with their source: on the
+# case's page and in the appendix.
 g=$(sed -n '/^  phi_pedal:/,/^  [a-z]/p' "$top_srcdir/aircraft/pa34/gains.yaml" |
-	awk '$1 == "kp:" { p = $2 } $1 == "ki:" { i = $2 } $1 == "kd:" { d = $2 } END { print p " & " i " & " d }')
-n=$(grep -cF "l} & $g & rad & SI & thesis Table 5, bank -> pedal" "$tmp/a/small.tex")
+	awk '$1 == "kp:" { p = $2 } $1 == "ki:" { i = $2 } $1 == "kd:" { d = $2 }
+	     END { printf "%.4g & %.4g & %.4g", p, i, d }')
+src=$(sed -n '/^  phi_pedal:/,/^  [a-z]/p' "$top_srcdir/aircraft/pa34/gains.yaml" |
+	sed -n 's/^    source: "\(.*\)"$/\1/p')
+n=$(grep -cF "l} & $g & rad & SI & $src \\\\" "$tmp/a/small.tex")
 check "the phugoid's loop gains as the gains file gives them ($g), on its page and in the appendix ($n)" [ "$n" -eq 2 ]
 # The loading the cases trimmed at: the PA-34's basic loading of
 # aircraft/pa34, 4111.2 lb at 90.17 in from the datum by hand from its

@@ -3,8 +3,9 @@
 # file that aqtg check accepts, stable with its margins at every point; the
 # heading cascade (tuned with its inner bank loop) flown on the nonlinear
 # model with aqtg's own simulation settles as the linear design predicts:
-# a 10 deg bank step at cruise, a 10 deg heading step at approach; a loop
-# that cannot be made stable (exit 1); bad usage.
+# a 10 deg bank step at cruise, a 10 deg heading step at approach; the
+# shipped PA-34 gains found again, stable with margins and damping at every
+# map point; a loop that cannot be made stable (exit 1); bad usage.
 . "$top_srcdir/tests/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -72,6 +73,25 @@ EOP
 run_aqtg run "$tmp/plan.yaml" -o "$tmp/out"
 check "the tuned loops fly the nonlinear steps (exit $rc)" [ "$rc" -eq 0 ]
 check "both steps settle" eval '[ "$(echo "$out" | grep -c "PASS .* settled")" -eq 2 ]'
+
+# The shipped PA-34 gains are what aqtg tune finds (the command in their
+# header), every loop stable at every map point with its margins and damping.
+run_aqtg tune "$top_srcdir/aircraft/pa34" -o "$tmp/all.yaml"
+check "tune all six PA-34 loops: exit 0 ($rc)" [ "$rc" -eq 0 ]
+check "  24 map points, every one stable" eval \
+	'[ "$(echo "$out" | grep -c " stable ")" -eq 24 ]'
+check "  none short of its margins or damping" eval '! echo "$out" | grep -q "margins short"'
+check "  the shipped file says how it was made" \
+	grep -q "^# Written by: aqtg tune .*aircraft/pa34/gains.yaml" "$top_srcdir/aircraft/pa34/gains.yaml"
+gains() { awk '$1 == "kp:" || $1 == "ki:" || $1 == "kd:" { print $2 }' "$1"; }
+gains "$tmp/all.yaml" > "$tmp/new.txt"
+gains "$top_srcdir/aircraft/pa34/gains.yaml" > "$tmp/old.txt"
+check "  and its 18 gains are those found again, to 0.1 %" eval \
+	'[ "$(wc -l < "$tmp/old.txt")" -eq 18 ] && paste "$tmp/new.txt" "$tmp/old.txt" |
+	 awk '"'"'{ d = $1 - $2; if (d < 0) d = -d; a = $2 < 0 ? -$2 : $2;
+	            if (d > 1e-3 * a + 1e-9) bad = 1 } END { exit bad }'"'"''
+check "  the heading loop proportional only, as its structure: says" eval \
+	'sed -n "/^  psi_phi:/,/^  [a-z]/p" "$tmp/all.yaml" | grep -q "^    ki: 0$"'
 
 # A loop that cannot hold: the C172P's speed loop without the bank loop
 # under it leaves the spiral diverging (exit 1, the points named).

@@ -68,7 +68,7 @@ static int case_inputs(const char *text, aqtg_case_inputs **ci, aqtg_err *e)
 }
 
 /* A recorded run. */
-#define NMAX 8000
+#define NMAX 9000   /* the finest flight: 41 s at 5 ms */
 typedef struct run {
 	aqtg_closedloop *cl;
 	aqtg_case_inputs *ci;
@@ -275,7 +275,7 @@ static void test_cascade_and_ramp(void)
 	world w;
 	aqtg_err e;
 	int kp, kphi, kias, throttle, wheel;
-	double maxref = 0, psi0, ias0, slope;
+	double maxref = 0, psi0, ias0, slope, d1 = NAN, d2;
 
 	if (world_load(&w, "pa34", 72, &e) < 0) {
 		tap_ok(0, "PA-34 loads and trims: %s", e.msg);
@@ -347,8 +347,30 @@ static void test_cascade_and_ramp(void)
 		       r.u[k + 1][wheel] == w.u[wheel], "  bank loop released, wheel neutralised");
 		tap_ok(k2 > 0 && t2 == 40 && isnan(r.cmd[k2][kphi]) && !isnan(r.cmd[k2 + 1][kphi]),
 		       "  bank loop engaged again at 40 s");
-		tap_near(r.u[k2 + 1][wheel], r.u[k2][wheel], 1e-3, 0,
-			 "  bumpless: the wheel does not jump at the engagement");
+		d1 = fabs(r.u[k2 + 1][wheel] - r.u[k2][wheel]);
+	}
+	run_free(&r);
+	/* Bumpless: at the engagement the loop's command is the wheel it takes
+	 * over, so the wheel moves continuously from there, by an amount that
+	 * shrinks with the sample step; a jump (the P term of the error at the
+	 * engagement) would stay as large at any step.  The same flight
+	 * sampled ten times finer. */
+	fly(&r, &w, loops, 4,
+	    "inputs:\n  - {input: throttle, set: 0, at: 0 s}\n"
+	    "  - {input: ias_column.reference, ramp: -1 kt/s, at: 5 s, duration: 25 s}\n"
+	    "events:\n  - {name: slow, when: \"ias <= 110 kt\", do: [release phi_wheel, neutralise wheel]}\n"
+	    "  - {name: again, at: 40 s, do: engage phi_wheel}\n",
+	    NULL, NULL, 0, 41, 0.005);
+	{
+		int k2 = -1;
+
+		for (int i = 0; i < r.n; i++)
+			if (fabs(r.t[i] - 40) < 1e-9 && k2 < 0)
+				k2 = i;
+		d2 = k2 >= 0 ? fabs(r.u[k2 + 1][wheel] - r.u[k2][wheel]) : NAN;
+		tap_ok(k2 >= 0 && d2 <= 0.2 * d1 + 1e-9, "  bumpless: the wheel's first move after the "
+		       "engagement shrinks with the sample step (%.3g in 0.05 s, %.3g in 0.005 s)",
+		       d1, d2);
 	}
 	run_free(&r);
 	world_free(&w);

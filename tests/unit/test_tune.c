@@ -279,6 +279,76 @@ static void test_pa34(void)
 	aqtg_aircraft_destroy(ac);
 }
 
+/* The damping rule on plants whose closed-loop poles are known: a
+ * second-order plant wn^2/(s^2 + 2 z wn s + wn^2) under P = K has
+ * s^2 + 2 z wn s + wn^2 (1 + K), damping z/sqrt(1 + K); 1/(s (s + 1)) under
+ * K has s^2 + s + K, damping 1/(2 sqrt K), an oscillation the loop creates
+ * from two real poles; a mode the loop neither sees nor drives is not its
+ * concern. */
+static void test_damping(void)
+{
+	aqtg_tune_plant p;
+	aqtg_tune_eval ev;
+	aqtg_tune_opts o;
+	aqtg_pid pid;
+	double z = 0.1, K = 3;
+
+	aqtg_tune_opts_default(&o);
+	o.gm_min_db = o.pm_min_deg = 0;
+	aqtg_tune_plant_init(&p, 2, &e);
+	p.A[1] = 1;
+	p.A[2] = -1;
+	p.A[3] = -2 * z;
+	p.b[1] = 1;
+	p.c[0] = 1;
+	aqtg_tune_plant_prepare(&p, &e);
+	pid_of(&pid, K, 0, 0);
+	tap_ok(aqtg_tune_evaluate(&p, &pid, 50, &ev, &e) == 0 && ev.stable, "z = 0.1 under K = 3");
+	tap_near(ev.zeta, z / sqrt(1 + K), 1e-9, 0, "  closed-loop damping z/sqrt(1+K) = 0.05 (%.10f)",
+		 ev.zeta);
+	tap_near(ev.zeta_req, AQTG_TUNE_ZETA_KEEP * z, 1e-12, 0, "  required: %.0f %% of the "
+		 "plant's 0.1, below %.2f (%.10f)", 100 * AQTG_TUNE_ZETA_KEEP, AQTG_TUNE_ZETA_MIN,
+		 ev.zeta_req);
+	tap_near(aqtg_tune_penalised(&ev, &o) - ev.J, 1e3 * (0.08 - 0.05) / 0.08, 1e-6, 0,
+		 "  penalised in proportion to the shortfall (%.6f)", aqtg_tune_penalised(&ev, &o) - ev.J);
+	aqtg_tune_plant_release(&p);
+
+	aqtg_tune_plant_init(&p, 2, &e);
+	p.A[1] = 1;
+	p.A[3] = -1;
+	p.b[1] = 1;
+	p.c[0] = 1;
+	aqtg_tune_plant_prepare(&p, &e);
+	pid_of(&pid, 10, 0, 0);
+	aqtg_tune_evaluate(&p, &pid, 50, &ev, &e);
+	tap_near(ev.zeta, 1 / (2 * sqrt(10)), 1e-9, 0, "1/(s(s+1)) under K = 10: damping "
+		 "1/(2 sqrt 10) (%.10f)", ev.zeta);
+	tap_near(ev.zeta_req, AQTG_TUNE_ZETA_MIN, 0, 0, "  a new oscillation: the floor %.2f",
+		 ev.zeta_req);
+	tap_ok(aqtg_tune_penalised(&ev, &o) > ev.J + 100, "  and penalised");
+	pid_of(&pid, 4, 0, 0);
+	aqtg_tune_evaluate(&p, &pid, 50, &ev, &e);
+	tap_near(ev.zeta, 0.25, 1e-9, 0, "  under K = 4: damping 0.25 (%.10f)", ev.zeta);
+	tap_near(aqtg_tune_penalised(&ev, &o), ev.J, 0, 0, "  above the floor: no penalty");
+	aqtg_tune_plant_release(&p);
+
+	/* 1/(s + 1) beside an oscillator of damping 0.01 that neither b nor c
+	 * touches. */
+	aqtg_tune_plant_init(&p, 3, &e);
+	p.A[0] = -1;
+	p.A[5] = 1;
+	p.A[7] = -1;
+	p.A[8] = -0.02;
+	p.b[0] = 1;
+	p.c[0] = 1;
+	aqtg_tune_plant_prepare(&p, &e);
+	pid_of(&pid, 5, 0, 0);
+	aqtg_tune_evaluate(&p, &pid, 50, &ev, &e);
+	tap_ok(isinf(ev.zeta) && ev.stable, "a lightly damped mode the loop leaves alone is not "
+	       "its damping (%g)", ev.zeta);
+	aqtg_tune_plant_release(&p);
+}
+
 int main(void)
 {
 	aqtg_err_clear(&e);
@@ -287,6 +357,7 @@ int main(void)
 	test_optimum();
 	test_cascade();
 	test_held();
+	test_damping();
 	test_pa34();
 	return tap_done();
 }
