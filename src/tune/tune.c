@@ -436,13 +436,13 @@ static int is_fixed(const aqtg_tune_plant *p, double re, double im)
 	return 0;
 }
 
-/* The damping a moved eigenvalue must keep: the floor, or that of the
+/* The damping a moved eigenvalue must keep: zmin, or a part of that of the
  * plant's own eigenvalue nearest to it when that was less, so that a loop
- * may leave a lightly damped mode as it found it but not make it worse,
- * and an oscillation it creates is damped at least to the floor. */
-static double zeta_req(const aqtg_tune_plant *p, double re, double im, double floor)
+ * may leave a lightly damped mode about as it found it but not make it much
+ * worse, and an oscillation it creates is damped at least to zmin. */
+static double zeta_req(const aqtg_tune_plant *p, double re, double im, double zmin)
 {
-	double best = INFINITY, z = floor;
+	double best = INFINITY, z = zmin;
 
 	for (size_t k = 0; p->ol_re && k < p->n; k++) {
 		double d = hypot(re - p->ol_re[k], im - p->ol_im[k]);
@@ -452,7 +452,7 @@ static double zeta_req(const aqtg_tune_plant *p, double re, double im, double fl
 			z = p->ol_im[k] == 0 ? 1 : -p->ol_re[k] / hypot(p->ol_re[k], p->ol_im[k]);
 		}
 	}
-	return fmin(floor, AQTG_TUNE_ZETA_KEEP * fmax(z, 0));
+	return fmin(zmin, AQTG_TUNE_ZETA_KEEP * fmax(z, 0));
 }
 
 static int stability(const aqtg_tune_plant *p, const aqtg_tune_plant *cl, double horizon,
@@ -690,7 +690,9 @@ double aqtg_tune_penalised(const aqtg_tune_eval *ev, const aqtg_tune_opts *o)
 		c += PEN_MARGIN * (o->gm_min_db + GUARD_DB - ev->gm_db) / (o->gm_min_db + GUARD_DB);
 	if (ev->pm_deg < o->pm_min_deg + GUARD_DEG)
 		c += PEN_MARGIN * (o->pm_min_deg + GUARD_DEG - ev->pm_deg) / (o->pm_min_deg + GUARD_DEG);
-	if (ev->zeta < ev->zeta_req)
+	/* (a requirement of 0: the plant's own mode diverged; instability is
+	 * penalised above) */
+	if (ev->zeta < ev->zeta_req && ev->zeta_req > 0)
 		c += PEN_MARGIN * (ev->zeta_req - ev->zeta) / ev->zeta_req;
 	if (o->u_max > 0 && ev->u_peak > o->u_max)
 		c += PEN_MARGIN * (ev->u_peak - o->u_max) / o->u_max;
