@@ -27,9 +27,10 @@ int aqtg_cmd_compare(int argc, char **argv);
 int aqtg_cmd_report(int argc, char **argv);
 
 /* The report of the results file into dir (NULL: beside it, RESULTS without
- * .h5 then -report), compiled to PDF if pdf; prints what it did and returns
+ * .h5 then -report), with the appendix of the gains' identification from
+ * the responses file tuning (NULL: none), compiled to PDF if pdf; prints what it did and returns
  * the exit status (cmd_report.c, for aqtg report and aqtg run --report). */
-int aqtg_report_files(const char *results, const char *dir, int pdf);
+int aqtg_report_files(const char *results, const char *tuning, const char *dir, int pdf);
 int aqtg_cmd_tune(int argc, char **argv);
 
 #endif

@@ -16,7 +16,7 @@
 
 static void usage(FILE *f)
 {
-	fprintf(f, "usage: aqtg report RESULTS.h5 [-o DIR] [--pdf]\n\n"
+	fprintf(f, "usage: aqtg report RESULTS.h5 [-o DIR] [--pdf] [--tuning RESPONSES.h5]\n\n"
 		   "Write the qualification report of a run (the results file of aqtg run,\n"
 		   "aqtg-results(5)) as a LaTeX document laid out as a QTG: a cover with the\n"
 		   "input files and their SHA-256, a summary of the verdicts, one section per\n"
@@ -27,6 +27,11 @@ static void usage(FILE *f)
 		   "                     followed by -report); created if missing\n"
 		   "      --pdf          compile it to PDF with latexmk and pdflatex, shell\n"
 		   "                     escape off\n"
+		   "  -t, --tuning F.h5  add an appendix of the gains' identification from\n"
+		   "                     the responses file of aqtg tune --responses (the\n"
+		   "                     same aircraft): per loop its gains, a table of the\n"
+		   "                     design and map points and their step and impulse\n"
+		   "                     responses\n"
 		   "  -q, --quiet        print errors only\n"
 		   "  -h, --help         show this help\n\n"
 		   "Exit status: 0 written (whatever the verdicts), 2 bad usage or a missing or\n"
@@ -74,7 +79,7 @@ static void default_dir(const char *results, char *out, size_t size)
 
 /* The report of results into dir (NULL: the default folder), compiled if
  * pdf; prints what it did and returns the exit status. */
-int aqtg_report_files(const char *results, const char *dir, int pdf)
+int aqtg_report_files(const char *results, const char *tuning, const char *dir, int pdf)
 {
 	char dirbuf[4096];
 	aqtg_report *r = NULL;
@@ -93,7 +98,7 @@ int aqtg_report_files(const char *results, const char *dir, int pdf)
 		fprintf(stderr, "aqtg report: cannot create the folder %s: %s\n", dir, strerror(errno));
 		return AQTG_EXIT_INTERNAL;
 	}
-	if ((rc = aqtg_report_write(results, dir, &r, &e)) < 0) {
+	if ((rc = aqtg_report_write_tuned(results, tuning, dir, &r, &e)) < 0) {
 		fprintf(stderr, "aqtg report: %s\n", e.msg);
 		/* A bad results file leaves no empty folder behind (rmdir
 		 * removes only an empty one). */
@@ -130,12 +135,13 @@ int aqtg_cmd_report(int argc, char **argv)
 		{ "output", required_argument, NULL, 'o' },
 		{ "pdf", no_argument, NULL, 'P' },
 		{ "quiet", no_argument, NULL, 'q' },
+		{ "tuning", required_argument, NULL, 't' },
 		{ NULL, 0, NULL, 0 }
 	};
-	const char *dir = NULL;
+	const char *dir = NULL, *tuning = NULL;
 	int pdf = 0, c;
 
-	while ((c = getopt_long(argc, argv, "ho:q", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, "ho:qt:", opts, NULL)) != -1) {
 		switch (c) {
 		case 'h':
 			usage(stdout);
@@ -149,6 +155,9 @@ int aqtg_cmd_report(int argc, char **argv)
 		case 'q':
 			aqtg_verbosity = 0;
 			break;
+		case 't':
+			tuning = optarg;
+			break;
 		default:
 			usage(stderr);
 			return AQTG_EXIT_USAGE;
@@ -159,5 +168,5 @@ int aqtg_cmd_report(int argc, char **argv)
 		usage(stderr);
 		return AQTG_EXIT_USAGE;
 	}
-	return aqtg_report_files(argv[optind], dir, pdf);
+	return aqtg_report_files(argv[optind], tuning, dir, pdf);
 }

@@ -615,7 +615,7 @@ int aqtg_cmd_run(int argc, char **argv)
 
 		snprintf(rdir, sizeof rdir, "%.*s-report", (int)(strlen(path) - 3), path);
 		/* A report that fails outranks the verdicts: it is an error. */
-		if ((rs = aqtg_report_files(path, rdir, 1)) != AQTG_EXIT_OK)
+		if ((rs = aqtg_report_files(path, NULL, rdir, 1)) != AQTG_EXIT_OK)
 			status = rs;
 	}
 	goto done;

@@ -1011,6 +1011,14 @@ static void appendix(aqtg_report *r)
 	files_table(r, NULL);
 }
 
+static int tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e)
+{
+	if (!r->tuning.nl)
+		return 0;
+	heading(r->t, "Appendix E: the identification of the gains");
+	return aqtg_report_tuning_appendix(r, dir, e);
+}
+
 /* ---- The report --------------------------------------------------------- */
 
 static void tex_name(aqtg_report *r)
@@ -1042,6 +1050,7 @@ static int document(aqtg_report *r, aqtg_h5r *h, const char *dir, aqtg_err *e)
 	for (size_t i = 0; i < r->nc; i++)
 		TRY(case_page(r, h, &r->c[i], dir, e));
 	appendix(r);
+	TRY(tuning_appendix(r, dir, e));
 	aqtg_tex_end_document(r->t);
 	if (r->oom)
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
@@ -1051,6 +1060,12 @@ static int document(aqtg_report *r, aqtg_h5r *h, const char *dir, aqtg_err *e)
 }
 
 int aqtg_report_write(const char *path, const char *dir, aqtg_report **out, aqtg_err *e)
+{
+	return aqtg_report_write_tuned(path, NULL, dir, out, e);
+}
+
+int aqtg_report_write_tuned(const char *path, const char *tuning, const char *dir,
+			    aqtg_report **out, aqtg_err *e)
 {
 	aqtg_report *r = aqtg_calloc(1, sizeof *r);
 	aqtg_h5r *h = NULL;
@@ -1070,6 +1085,8 @@ int aqtg_report_write(const char *path, const char *dir, aqtg_report **out, aqtg
 		}
 		goto fail;
 	}
+	if (tuning && (rc = aqtg_report_tuning_read(tuning, r->aircraft, &r->tuning, e)) < 0)
+		goto fail;
 	tex_name(r);
 	if ((rc = document(r, h, dir, e)) < 0)
 		goto fail;
@@ -1098,6 +1115,7 @@ void aqtg_report_destroy(aqtg_report *r)
 	aqtg_free(r->aircraft);
 	aqtg_h5_names_release(&r->files);
 	aqtg_h5_names_release(&r->sha);
+	aqtg_report_tuning_release(&r->tuning);
 	aqtg_tex_destroy(r->t);
 	aqtg_free(r);
 }

@@ -32,6 +32,12 @@ typedef struct aqtg_report aqtg_report;
  * not a results file (the message names the file and the object);
  * AQTG_EIO if a file of the report cannot be written; AQTG_ENOMEM. */
 int aqtg_report_write(const char *path, const char *dir, aqtg_report **out, aqtg_err *e);
+/* The same with an appendix of the gains' identification from tuning, a
+ * responses file of aqtg tune --responses for the same aircraft (NULL:
+ * none); a tuning file that is not one, or is of another aircraft, is
+ * AQTG_EINPUT, naming it. */
+int aqtg_report_write_tuned(const char *path, const char *tuning, const char *dir,
+			    aqtg_report **out, aqtg_err *e);
 
 /* NULL is accepted. */
 void aqtg_report_destroy(aqtg_report *r);

@@ -51,6 +51,33 @@ typedef struct report_case {
 	char stem[16], fig[32], ctl_fig[32];   /* "caseNN", its figures' names */
 } report_case;
 
+/* The identification of the gains (aqtg tune --responses), for its
+ * appendix: per loop its gains (SI) and horizon, per point (the design
+ * first) its figures, TUNING_* (NaN where an older file lacks them), and
+ * its responses. */
+enum { TUNING_J, TUNING_GM, TUNING_PM, TUNING_ZETA, TUNING_ZETA_REQ, TUNING_OVERSHOOT,
+       TUNING_SETTLING, TUNING_NUMS };
+
+typedef struct tuning_point {
+	char *label;
+	double v[TUNING_NUMS];
+	int stable;
+	aqtg_h5_series t, step, impulse;
+} tuning_point;
+
+typedef struct tuning_loop {
+	char *name;
+	double g[3], horizon;
+	tuning_point *p;
+	size_t np;
+} tuning_loop;
+
+typedef struct report_tuning {
+	char *path, *aircraft;
+	tuning_loop *l;
+	size_t nl;
+} report_tuning;
+
 struct aqtg_report {
 	char *version, *created, *plan, *plan_name, *plan_title, *regulation, *aircraft;
 	aqtg_h5_names files, sha;
@@ -62,6 +89,7 @@ struct aqtg_report {
 	char tex[80];
 	aqtg_tex *t;
 	int oom;                        /* a table could not be made */
+	report_tuning tuning;           /* nl = 0: no tuning appendix */
 };
 
 /* Reads the root attributes and every case of the results file into r
@@ -70,6 +98,15 @@ struct aqtg_report {
 int aqtg_report_read(aqtg_report *r, aqtg_h5r *h, aqtg_err *e);
 /* Frees what a case owns. */
 void aqtg_report_release_case(report_case *c);
+/* Reads the responses file at path into *t (zeroed first), refusing one
+ * of another aircraft than aircraft (unless NULL): AQTG_EINPUT naming the
+ * file; AQTG_ENOMEM.  Release accepts a partial read. */
+int aqtg_report_tuning_read(const char *path, const char *aircraft, report_tuning *t,
+			    aqtg_err *e);
+void aqtg_report_tuning_release(report_tuning *t);
+/* The appendix of r->tuning, its figures' data files into dir. */
+int aqtg_report_tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e);
+
 /* 1 if path names an object of the file, 0 if not or on error. */
 int aqtg_report_exists(aqtg_h5r *h, const char *path);
 

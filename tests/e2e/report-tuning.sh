@@ -1,0 +1,61 @@
+#!/bin/sh
+# aqtg report --tuning: the appendix of the gains' identification from the
+# responses file of aqtg tune: the design point's figures are those aqtg
+# tune printed, an infinite gain margin reads "none", the step response
+# drawn reaches 1 at the end of the horizon (the loop integrates: no
+# steady error) and starts at 0; a responses file of another aircraft, a
+# file that is not one and a missing one are refused (exit 2) and leave no
+# report behind.
+. "$top_srcdir/tests/lib.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+run_aqtg run "$top_srcdir/tests/data/plan-small.yaml" -o "$tmp/run"
+check "run the small plan" [ "$rc" -eq 0 ]
+run_aqtg tune "$top_srcdir/aircraft/pa34" --loop phi_wheel --quick --responses "$tmp/r.h5"
+check "tune phi_wheel with its responses" [ "$rc" -eq 0 ]
+tuned=$out
+run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/r.h5" -o "$tmp/a"
+check "report --tuning: exit 0" [ "$rc" -eq 0 ]
+tex=$tmp/a/small.tex
+check "  an appendix E" grep -q "section\*{Appendix E: the identification of the gains}" "$tex"
+check "  a subsection for the loop" grep -qF '\subsection*{Loop phi\_wheel}' "$tex"
+# The design row: J, stability, margins as aqtg tune printed them.
+J=$(echo "$tuned" | awk '/\(design\)/ { for (i = 1; i <= NF; i++) if ($i == "J") { printf "%.4g", $(i + 1); exit } }')
+pm=$(echo "$tuned" | awk '/\(design\)/ { for (i = 1; i <= NF; i++) if ($i == "PM") { printf "%.3g", $(i + 1); exit } }')
+check "  the design row: J $J, stable, no gain margin (GM inf), PM $pm deg" \
+	grep -q "^cruise (design) & $J & yes & none & $pm & " "$tex"
+check "  and the three map points" eval \
+	'[ "$(grep -c "^\(climb\|cruise\|approach\) & [0-9.]* & yes & " "$tex")" -eq 3 ]'
+dat=$tmp/a/tune01-step.dat
+check "  the step responses' data beside the .tex" [ -s "$dat" ]
+check "  the step starts at 0 and ends at 1 (within 1 %) at the horizon, 10 s" \
+	awk '!/^#/ && $1 != "t" { last = $0; if (n++ == 0) first = $2 }
+	     END { split(last, v); d = v[2] - 1; if (d < 0) d = -d;
+	           exit !(first == 0 && v[1] == 10 && d < 0.01) }' "$dat"
+check "  the figure in the document" grep -q "tune01" "$tex"
+if command -v latexmk >/dev/null 2>&1 && command -v pdftotext >/dev/null 2>&1; then
+	run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/r.h5" -o "$tmp/a" --pdf
+	check "  --pdf: it compiles (exit $rc)" [ "$rc" -eq 0 ]
+	check "  and the PDF has the appendix and the loop's responses" eval \
+		'pdftotext "$tmp/a/small.pdf" - | tr -s " \n" "  " |
+		 grep -q "Appendix E: the identification of the gains.*Loop phi_wheel.*Step response"'
+else
+	skip "the PDF of the tuning appendix" "latexmk or pdftotext missing"
+fi
+run_aqtg report "$tmp/run/small.h5" -o "$tmp/b"
+check "without --tuning: no appendix E" eval '! grep -q "Appendix E" "$tmp/b/small.tex"'
+
+run_aqtg tune "$top_srcdir/aircraft/c172p" --loop phi_wheel --quick --responses "$tmp/c.h5"
+run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/c.h5" -o "$tmp/c"
+check "another aircraft's responses: exit 2 ($rc)" [ "$rc" -eq 2 ]
+case "$out" in *"identified for aircraft 'c172p', the results are of 'pa34'"*)
+	ok "  the message names both aircraft" ;; *) not_ok "  message: $out" ;; esac
+check "  no report folder left" [ ! -e "$tmp/c" ]
+run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/run/small.h5" -o "$tmp/d"
+check "a results file as --tuning: exit 2 ($rc)" [ "$rc" -eq 2 ]
+case "$out" in *"not a responses file of aqtg tune"*) ok "  the message says what it is not" ;;
+	*) not_ok "  message: $out" ;; esac
+run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/none.h5" -o "$tmp/e"
+check "a missing --tuning file: exit 2 ($rc)" [ "$rc" -eq 2 ]
+done_testing
