@@ -41,11 +41,12 @@ static int write_metrics(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	aqtg_h5_metric *rows = aqtg_calloc(c->nmetrics, sizeof *rows);
 	const char **verdicts = aqtg_calloc(c->nmetrics, sizeof *verdicts);
 	const char **notes = aqtg_calloc(c->nmetrics, sizeof *notes);
+	const char **sources = aqtg_calloc(c->nmetrics, sizeof *sources);
 	double *lo = aqtg_calloc(c->nmetrics, sizeof *lo), *hi = aqtg_calloc(c->nmetrics, sizeof *hi);
 	double *lin = aqtg_calloc(c->nmetrics, sizeof *lin);
 	int rc = 0;
 
-	if (!rows || !verdicts || !notes || !lo || !hi || !lin) {
+	if (!rows || !verdicts || !notes || !sources || !lo || !hi || !lin) {
 		rc = aqtg_error(e, AQTG_ENOMEM, "out of memory");
 		goto done;
 	}
@@ -60,6 +61,7 @@ static int write_metrics(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 		rows[i].margin = m->margin;
 		verdicts[i] = aqtg_verdict_name(m->verdict);
 		notes[i] = m->why[0] ? m->why : m->how;
+		sources[i] = m->source ? m->source : "";
 		lo[i] = m->lo;
 		hi[i] = m->hi;
 		lin[i] = m->linear;
@@ -70,10 +72,13 @@ static int write_metrics(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	    (rc = aqtg_h5w_attr_doubles(w, "metrics", "accepted_high", hi, c->nmetrics, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_doubles(w, "metrics", "linear_model", lin, c->nmetrics, e)) == 0)
 		rc = aqtg_h5w_attr_strings(w, "metrics", "how", notes, c->nmetrics, e);
+	if (rc == 0)
+		rc = aqtg_h5w_attr_strings(w, "metrics", "sources", sources, c->nmetrics, e);
 done:
 	aqtg_free(rows);
 	aqtg_free(verdicts);
 	aqtg_free(notes);
+	aqtg_free(sources);
 	aqtg_free(lo);
 	aqtg_free(hi);
 	aqtg_free(lin);

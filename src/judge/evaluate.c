@@ -33,6 +33,7 @@ static const char *const *const quantities[] = { q_osc, q_engine, q_roll, q_bank
 typedef struct item {
 	const aqtg_ynode *node;
 	const char *name, *of, *with, *event;
+	const char *source;   /* where the tolerance comes from, "" if not said */
 	int ex, q, magnitude;
 	double from, to, dt;
 	double win[MAX_WINDOWS][2];
@@ -72,6 +73,9 @@ static int read_item(const aqtg_ynode *n, item *it, aqtg_err *e)
 	it->node = n;
 	TRY(aqtg_y_check_keys(n, keys, e));
 	TRY(aqtg_y_get_string(n, "name", NULL, &it->name, e));
+	/* provenance may be any node; only a text is carried to the report */
+	v = aqtg_y_find(n, "source");
+	it->source = v && v->type == AQTG_Y_SCALAR ? v->str : "";
 	TRY(aqtg_y_require(n, "extract", &v, e));
 	TRY(aqtg_y_enum(v, extractors, &it->ex, e));
 	if ((v = aqtg_y_find(n, "quantity")))
@@ -655,6 +659,7 @@ void aqtg_evals_run(const aqtg_evals *ev, const aqtg_rec *rec, const char *not_f
 
 		memset(r, 0, sizeof *r);
 		r->name = it->name;
+		r->source = it->source;
 		r->display_scale = 1;
 		r->linear = NAN;
 		r->value = r->reference = r->margin = NAN;

@@ -23,6 +23,7 @@ size_t aqtg_evals_count(const aqtg_evals *ev);
 
 typedef struct aqtg_eval_result {
 	const char *name;         /* the plan's label */
+	const char *source;       /* the plan's source: of the tolerance, "" if none */
 	aqtg_verdict verdict;
 	double value;             /* SI */
 	double reference;         /* SI; NAN for a range or a trend */

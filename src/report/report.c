@@ -463,7 +463,7 @@ static void case_metrics(aqtg_report *r, const report_case *c)
 		{ "How", 'p', 0.3, 0 },
 	};
 	const char **cells;
-	char (*buf)[3][96];
+	char (*buf)[3][96], **how = NULL;
 
 	subheading(r->t, "Evaluated quantities");
 	if (!c->nm) {
@@ -473,7 +473,8 @@ static void case_metrics(aqtg_report *r, const report_case *c)
 	}
 	cells = aqtg_calloc(6 * c->nm, sizeof *cells);
 	buf = aqtg_calloc(c->nm, sizeof *buf);
-	if (!cells || !buf) {
+	how = aqtg_calloc(c->nm, sizeof *how);
+	if (!cells || !buf || !how) {
 		r->oom = 1;
 		goto done;
 	}
@@ -492,12 +493,28 @@ static void case_metrics(aqtg_report *r, const report_case *c)
 		cells[6 * k + 3] = buf[k][2];
 		cells[6 * k + 4] = k < c->mverdict.n ? c->mverdict.v[k] : NULL;
 		cells[6 * k + 5] = k < c->mhow.n ? c->mhow.v[k] : NULL;
+		if (k < c->msource.n && c->msource.v[k][0]) {
+			size_t len = strlen(c->msource.v[k]) + (cells[6 * k + 5] ?
+				     strlen(cells[6 * k + 5]) : 0) + 16;
+
+			if (!(how[k] = aqtg_calloc(len, 1))) {
+				r->oom = 1;
+				goto done;
+			}
+			snprintf(how[k], len, "%s%sSource: %s", cells[6 * k + 5] ?
+				 cells[6 * k + 5] : "", cells[6 * k + 5] ? ". " : "",
+				 c->msource.v[k]);
+			cells[6 * k + 5] = how[k];
+		}
 	}
 	aqtg_tex_raw(r->t, "{\\footnotesize\\setlength{\\tabcolsep}{4pt}\n");
 	aqtg_tex_table(r->t, NULL, NULL, cols, 6, cells, c->nm);
 	uncaptioned(r->t);
 	aqtg_tex_raw(r->t, "}\n");
 done:
+	for (size_t k = 0; how && k < c->nm; k++)
+		aqtg_free(how[k]);
+	aqtg_free(how);
 	aqtg_free(cells);
 	aqtg_free(buf);
 }

@@ -32,6 +32,7 @@ typedef struct report_case {
 	aqtg_h5_metric *m;              /* nm rows */
 	size_t nm;
 	aqtg_h5_names mverdict, mhow;   /* one per row, or empty in a file without them */
+	aqtg_h5_names msource;          /* the tolerance's source per row ("" none), or empty */
 	double *lo, *hi;                /* accepted interval, SI; nlo, nhi values */
 	size_t nlo, nhi;
 	report_vec trim[3];             /* REPORT_STATES, REPORT_INPUTS, REPORT_OUTPUTS */

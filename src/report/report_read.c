@@ -99,6 +99,7 @@ static int read_metrics(aqtg_h5r *h, report_case *c, aqtg_err *e)
 	TRY(aqtg_h5r_metrics(h, p, &c->m, &c->nm, e));
 	TRY(names_attr(h, p, "verdicts", &c->mverdict, e));
 	TRY(names_attr(h, p, "how", &c->mhow, e));
+	TRY(names_attr(h, p, "sources", &c->msource, e));
 	if (aqtg_h5r_attr_doubles(h, p, "accepted_low", &c->lo, &c->nlo, e) < 0)
 		c->nlo = 0;
 	if (aqtg_h5r_attr_doubles(h, p, "accepted_high", &c->hi, &c->nhi, e) < 0)
@@ -280,6 +281,7 @@ void aqtg_report_release_case(report_case *c)
 	aqtg_free(c->m);
 	aqtg_h5_names_release(&c->mverdict);
 	aqtg_h5_names_release(&c->mhow);
+	aqtg_h5_names_release(&c->msource);
 	aqtg_free(c->lo);
 	aqtg_free(c->hi);
 	for (int k = 0; k < 3; k++) {

@@ -3,6 +3,8 @@
 # file, moved to the case's clock with the band about them, and its report
 # draws the flown signal over them: checked here against the data file
 # itself (VRDR 3.11, the C172N's power change), not against aqtg's reading.
+# The source the plan gives a tolerance is kept in the results and shown
+# with the quantity in the report (VRDR 3.1, the climb).
 . "$top_srcdir/tests/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -62,4 +64,16 @@ check "the IAS panel in kt: $first (want 0 100 97 103)" \
 	awk -v t="$1" -v r="$2" -v l="$3" -v h="$4" 'BEGIN { e = 1e-4;
 		exit !(t < e && t > -e && r - 100 < e && 100 - r < e && l - 97 < e && 97 - l < e &&
 		       h - 103 < e && 103 - h < e) }'
+
+# The plan's source of a tolerance, as the plan writes it, in the results
+# and on the case's page.
+src='VRDR 3.1: 698 ft/min from 2000 to 4000 ft'
+run_aqtg run "$plan" --only 1a1-climb -o "$tmp/climb"
+if command -v h5dump >/dev/null; then
+	check "the results keep the tolerance's source" eval \
+		'h5dump -a /1a1-climb/metrics/sources "$tmp/climb/qtg-c172-vrdr.h5" | grep -qF "\"$src\""'
+fi
+run_aqtg report "$tmp/climb/qtg-c172-vrdr.h5" -o "$tmp/climb/rep"
+check "the report gives it with the quantity" \
+	grep -qF "Source: $src \\\\" "$tmp/climb/rep/qtg-c172-vrdr.tex"
 done_testing

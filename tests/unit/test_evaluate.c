@@ -47,8 +47,8 @@ int main(void)
 	}
 	aqtg_rec_add_event(rec, "bank_30", 4.0, &e);
 	ev = read("evaluate:\n"
-		  "  - {name: period, extract: oscillation, quantity: period, of: theta, range: [30 s, 60 s]}\n"
-		  "  - {name: period, extract: oscillation, quantity: period, of: theta, range: [41 s, 60 s]}\n"
+		  "  - {name: period, extract: oscillation, quantity: period, of: theta, range: [30 s, 60 s], source: \"QTG.md 2.c.(9)\"}\n"
+		  "  - {name: period, extract: oscillation, quantity: period, of: theta, range: [41 s, 60 s], source: {by: hand}}\n"
 		  "  - {name: damping, extract: oscillation, quantity: zeta, of: theta, reference: 0.1, abs: 0.02}\n"
 		  "  - {name: roll rate, extract: roll_rate, quantity: p_mean, of: p, from: 2 s, to: 8 s, magnitude: true, range: [4 deg/s, 25 deg/s]}\n"
 		  "  - {name: bank at event, extract: at_event, event: bank_30, of: phi, reference: -30 deg, abs: 0.5 deg}\n"
@@ -59,6 +59,9 @@ int main(void)
 		tap_diag("%s", e.msg);
 	aqtg_evals_run(ev, rec, NULL, NULL, r);
 	tap_ok(r[0].verdict == AQTG_PASS, "period 40 s is in 30-60 s");
+	tap_str(r[0].source, "QTG.md 2.c.(9)", "  the tolerance's source carried to the result");
+	tap_str(r[1].source, "", "  a source that is not a text: none carried");
+	tap_str(r[2].source, "", "  no source: an empty one");
 	tap_near(r[0].value, T, 0.05, 0, "  the period extracted (%.4g s)", r[0].value);
 	tap_ok(r[1].verdict == AQTG_FAIL && r[1].margin < 0, "period 40 s is not in 41-60 s");
 	tap_ok(r[2].verdict == AQTG_PASS, "damping 0.1 within 0.02 (%.4g)", r[2].value);
