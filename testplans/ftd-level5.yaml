@@ -32,8 +32,8 @@ cases:
       - {name: climbed_1000ft, when: "h gained 1000 ft", do: end}
     plot: [ias, rate_of_climb, h, theta]
     evaluate:
-      - {name: rate of climb, extract: rate, of: h, trend: positive}
-      - {name: airspeed held, extract: snapshot, quantity: std, of: ias, at_most: 1.5 kt}
+      - {name: rate of climb, extract: rate, of: h, trend: positive, source: "QTG.md 1c(1) normal climb: no Level 5 generic range, CT&M (correct trend and magnitude): rate of climb positive (trend)"}
+      - {name: airspeed held, extract: snapshot, quantity: std, of: ias, at_most: 1.5 kt, source: "not traced: the 1.5 kt std of IAS; QTG.md 1c(1) gives only +-3 kt on the mean IAS vs. validation data, no Level 5 range (CT&M)"}
 
   - id: 1f(1)
     title: Engine acceleration
@@ -48,8 +48,8 @@ cases:
       - {input: throttle, set: 1, at: 11 s}
     plot: [throttle_1, shaft_power_1, thrust_1, ias]
     evaluate:
-      - {name: Tt (to 90 %), extract: engine, quantity: tt, of: shaft_power_1, with: throttle_1, from: 10 s, range: [2 s, 4 s]}
-      - {name: Ti (to 10 %), extract: engine, quantity: ti, of: shaft_power_1, with: throttle_1, from: 10 s, at_least: 0 s}
+      - {name: Tt (to 90 %), extract: engine, quantity: tt, of: shaft_power_1, with: throttle_1, from: 10 s, range: [2 s, 4 s], source: "QTG.md 1f(1) engine acceleration, Level 5 generic range: 2-4 s (applied here to Tt, the time to 90 % of the change)"}
+      - {name: Ti (to 10 %), extract: engine, quantity: ti, of: shaft_power_1, with: throttle_1, from: 10 s, at_least: 0 s, source: "not traced: Ti >= 0 s is a sanity bound; QTG.md 1f(1) gives Ti only vs. validation data (+-10 % or +-0.25 s (?)), no Level 5 range"}
 
   - id: 1f(2)
     title: Engine deceleration
@@ -63,8 +63,8 @@ cases:
       - {input: throttle, set: 0, at: 2 s}
     plot: [throttle_1, shaft_power_1, thrust_1, ias]
     evaluate:
-      - {name: Tt (to 90 %), extract: engine, quantity: tt, of: shaft_power_1, with: throttle_1, from: 1 s, range: [2 s, 4 s]}
-      - {name: Ti (to 10 %), extract: engine, quantity: ti, of: shaft_power_1, with: throttle_1, from: 1 s, at_least: 0 s}
+      - {name: Tt (to 90 %), extract: engine, quantity: tt, of: shaft_power_1, with: throttle_1, from: 1 s, range: [2 s, 4 s], source: "QTG.md 1f(2) engine deceleration, Level 5 generic range: 2-4 s (applied here to Tt, the time to 90 % decay)"}
+      - {name: Ti (to 10 %), extract: engine, quantity: ti, of: shaft_power_1, with: throttle_1, from: 1 s, at_least: 0 s, source: "not traced: Ti >= 0 s is a sanity bound; QTG.md 1f(2) gives Ti only vs. validation data (as 1f(1) (?)), no Level 5 range"}
 
   - id: 2c(1)
     title: Power change dynamics
@@ -176,6 +176,7 @@ cases:
         versus: ias
         windows: [[20 s, 30 s], [50 s, 60 s], [80 s, 90 s], [110 s, 120 s], [140 s, 150 s]]
         trend: positive
+        source: "QTG.md 2c(7) longitudinal static stability, Level 5 generic: positive static stability (sign of the gradient of column vs. speed)"
 
   - id: 2c(8)-climb
     test: 2c(8)
@@ -194,8 +195,8 @@ cases:
       - {name: below_vs1, when: "ias <= 55 kt", do: end}
     plot: [ias, alpha, phi, stall_warning]
     evaluate:
-      - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt]}
-      - {name: bank at the warning, extract: at_event, event: warning, of: phi, magnitude: true, at_most: 2 deg}
+      - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt], source: "QTG.md 2c(8) stall warning, Level 5 generic: landing config 40-60 kt (single-engine table; check B2C), applied here to the climb case"}
+      - {name: bank at the warning, extract: at_event, event: warning, of: phi, magnitude: true, at_most: 2 deg, source: "QTG.md 2c(8) stall warning: +-2 deg bank (the tolerance vs. validation data) about the wings level of the procedure; no Level 5 range"}
 
   - id: 2c(8)-approach
     test: 2c(8)
@@ -214,8 +215,8 @@ cases:
       - {name: below_vs1, when: "ias <= 55 kt", do: end}
     plot: [ias, alpha, phi, stall_warning]
     evaluate:
-      - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt]}
-      - {name: bank at the warning, extract: at_event, event: warning, of: phi, magnitude: true, at_most: 2 deg}
+      - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt], source: "QTG.md 2c(8) stall warning, Level 5 generic: landing config 40-60 kt (single-engine table; check B2C), applied here to the approach case"}
+      - {name: bank at the warning, extract: at_event, event: warning, of: phi, magnitude: true, at_most: 2 deg, source: "QTG.md 2c(8) stall warning: +-2 deg bank (the tolerance vs. validation data) about the wings level of the procedure; no Level 5 range"}
 
   - id: 2c(9)
     title: Phugoid dynamics
@@ -229,8 +230,8 @@ cases:
       - {input: column, pulse: -0.1, width: 2 s, at: 1 s}
     plot: [theta, ias, h, q]
     evaluate:
-      - {name: phugoid period, extract: oscillation, quantity: period, of: theta, from: 3 s, range: [30 s, 60 s], mode: phugoid}
-      - {name: cycles to half or double amplitude, extract: oscillation, quantity: cycles, of: theta, from: 3 s, at_least: 2, mode: phugoid}
+      - {name: phugoid period, extract: oscillation, quantity: period, of: theta, from: 3 s, range: [30 s, 60 s], mode: phugoid, source: "QTG.md 2c(9) phugoid, Level 5 generic range: period 30-60 s"}
+      - {name: cycles to half or double amplitude, extract: oscillation, quantity: cycles, of: theta, from: 3 s, at_least: 2, mode: phugoid, source: "QTG.md 2c(9) phugoid, Level 5 generic: not 1/2 or x2 amplitude in < 2 cycles"}
 
   - id: 2c(10)
     title: Short period dynamics
@@ -257,7 +258,7 @@ cases:
       - {name: bank_60, when: "|phi| >= 60 deg", do: end}
     plot: [p, phi, wheel, aileron]
     evaluate:
-      - {name: steady roll rate, extract: roll_rate, quantity: p_mean, of: p, magnitude: true, range: [4 deg/s, 25 deg/s]}
+      - {name: steady roll rate, extract: roll_rate, quantity: p_mean, of: p, magnitude: true, range: [4 deg/s, 25 deg/s], source: "QTG.md 2d(2) roll response (rate), Level 5 generic range: 4-25 deg/s (steady roll rate)"}
 
   - id: 2d(2)-approach
     test: 2d(2)
@@ -273,7 +274,7 @@ cases:
       - {name: bank_60, when: "|phi| >= 60 deg", do: end}
     plot: [p, phi, wheel, aileron]
     evaluate:
-      - {name: steady roll rate, extract: roll_rate, quantity: p_mean, of: p, magnitude: true, range: [4 deg/s, 25 deg/s]}
+      - {name: steady roll rate, extract: roll_rate, quantity: p_mean, of: p, magnitude: true, range: [4 deg/s, 25 deg/s], source: "QTG.md 2d(2) roll response (rate), Level 5 generic range: 4-25 deg/s (steady roll rate)"}
 
   - id: 2d(3)
     title: Roll response to a step input
@@ -301,7 +302,7 @@ cases:
       - {input: wheel, set: 0, at: 1 s}
     plot: [phi, psi, h, ias]
     evaluate:
-      - {name: bank change 20 s after release, extract: bank_change, of: phi, from: 1 s, dt: 20 s, range: [-5 deg, 5 deg], mode: spiral}
+      - {name: bank change 20 s after release, extract: bank_change, of: phi, from: 1 s, dt: 20 s, range: [-5 deg, 5 deg], mode: spiral, source: "QTG.md 2d(4) spiral stability, Level 5 generic: within +-5 deg of the initial bank after 20 s"}
 
   - id: 2d(4)-approach
     test: 2d(4)
@@ -316,7 +317,7 @@ cases:
       - {input: wheel, set: 0, at: 1 s}
     plot: [phi, psi, h, ias]
     evaluate:
-      - {name: bank change 20 s after release, extract: bank_change, of: phi, from: 1 s, dt: 20 s, range: [-5 deg, 5 deg], mode: spiral}
+      - {name: bank change 20 s after release, extract: bank_change, of: phi, from: 1 s, dt: 20 s, range: [-5 deg, 5 deg], mode: spiral, source: "QTG.md 2d(4) spiral stability, Level 5 generic: within +-5 deg of the initial bank after 20 s"}
 
   - id: 2d(6)
     title: Rudder response
@@ -329,7 +330,7 @@ cases:
       - {input: pedal, step: 0.25, at: 1 s}
     plot: [r, p, phi, beta]
     evaluate:
-      - {name: yaw rate, extract: snapshot, quantity: max_abs, of: r, from: 1 s, to: 10 s, range: [3 deg/s, 6 deg/s]}
+      - {name: yaw rate, extract: snapshot, quantity: max_abs, of: r, from: 1 s, to: 10 s, range: [3 deg/s, 6 deg/s], source: "QTG.md 2d(6) rudder response, Level 5 generic: yaw rate 3-6 deg/s multi-engine (the plan's header: multi-engine piston; 2-6 deg/s single)"}
 
   - id: 2d(8)
     title: Steady state sideslip
@@ -344,6 +345,6 @@ cases:
       - {input: pedal, step: 0.25, at: 35 s}
     plot: [beta, phi, wheel, pedal]
     evaluate:
-      - {name: bank at 50 % pedal, extract: snapshot, of: phi, from: 55 s, to: 65 s, magnitude: true, range: [2 deg, 10 deg]}
-      - {name: sideslip at 50 % pedal, extract: snapshot, of: beta, from: 55 s, to: 65 s, magnitude: true, range: [4 deg, 10 deg]}
-      - {name: aileron at 50 % pedal, extract: snapshot, of: aileron, from: 55 s, to: 65 s, magnitude: true, range: [2 deg, 10 deg]}
+      - {name: bank at 50 % pedal, extract: snapshot, of: phi, from: 55 s, to: 65 s, magnitude: true, range: [2 deg, 10 deg], source: "QTG.md 2d(8) steady state sideslip, Level 5 generic at 50 % rudder: 2-10 deg bank"}
+      - {name: sideslip at 50 % pedal, extract: snapshot, of: beta, from: 55 s, to: 65 s, magnitude: true, range: [4 deg, 10 deg], source: "QTG.md 2d(8) steady state sideslip, Level 5 generic at 50 % rudder: 4-10 deg sideslip"}
+      - {name: aileron at 50 % pedal, extract: snapshot, of: aileron, from: 55 s, to: 65 s, magnitude: true, range: [2 deg, 10 deg], source: "QTG.md 2d(8) steady state sideslip, Level 5 generic at 50 % rudder: 2-10 deg aileron"}
