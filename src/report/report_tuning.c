@@ -210,7 +210,10 @@ static void point_table(aqtg_report *r, const tuning_loop *l)
 				row[c++] = p->stable ? "yes" : "NO";
 		}
 	}
+	/* eight columns: in the small type of the case pages' tables */
+	aqtg_tex_raw(r->t, "{\\footnotesize\\setlength{\\tabcolsep}{4pt}\n");
 	aqtg_tex_table(r->t, NULL, NULL, cols, TCOLS, cells, l->np);
+	aqtg_tex_raw(r->t, "}\n");
 done:
 	aqtg_free(design);
 	aqtg_free(cells);
