@@ -35,6 +35,8 @@ typedef struct point {
 	char condition[64];
 	char label[96];           /* "cruise", "climb at 80 kt" */
 	char extra[32];           /* "ias=80kt" or "" */
+	int speed;                /* index in the tune's speeds, or -1 */
+	double ias;               /* m/s, of the trim (NaN: no such output) */
 	int trimmed;
 	aqtg_tune_lin L;
 } point;
@@ -52,6 +54,8 @@ typedef struct tloop {
 	double worst;
 	aqtg_tune_eval ev[MAXP];  /* per map point (index as the points) */
 	int ok[MAXP];             /* the point's plant was built */
+	int scheduled;            /* gains per speed of the map (sg), not g */
+	double sg[MAXC][3];
 	int design_ok;
 	aqtg_tune_eval ev_design;
 } tloop;
@@ -74,6 +78,7 @@ typedef struct tune {
 	const char *withs[MAXL];
 	int nwiths;
 	int quick;
+	int schedule;             /* --schedule: a loop one set cannot hold gets one per speed */
 	char cmdline[512];        /* how the gains were made, for the file's header */
 } tune;
 
@@ -81,6 +86,7 @@ static void usage(FILE *f)
 {
 	fprintf(f, "usage: aqtg tune AIRCRAFT [--controllers FILE] [--loop NAME ...]\n"
 		   "                 [--condition NAME ...] [--design NAME] [--speeds KT,KT,...]\n"
+		   "                 [--schedule]\n"
 		   "                 [--horizon LOOP=SECONDS ...] [--with LOOP=OTHER ...]\n"
 		   "                 [--quick] [-o FILE] [--responses FILE.h5]\n\n"
 		   "Identify the gains of the autopilot loops (aqtg-controllers(5)) for the\n"
@@ -101,6 +107,11 @@ static void usage(FILE *f)
 		   "                          cruise, approach)\n"
 		   "  -d, --design NAME       the design condition (default: cruise)\n"
 		   "  -S, --speeds LIST       map speeds in kt (each map condition at each)\n"
+		   "      --schedule          a loop that one set of gains cannot hold over the\n"
+		   "                          map gets a set per speed of --speeds (for the\n"
+		   "                          worst configuration at it), written as a schedule\n"
+		   "                          over ias that aqtg run interpolates at a case's\n"
+		   "                          trim speed\n"
 		   "  -H, --horizon L=S       the cost's horizon of loop L in seconds\n"
 		   "  -W, --with L=OTHER      tune L with the loop OTHER closed (default:\n"
 		   "                          beta_pedal, ias_column and gamma_column with\n"
@@ -154,6 +165,11 @@ static int trim_point(tune *t, point *p, aqtg_err *e)
 	if (rc < 0)
 		return rc;
 	p->trimmed = 1;
+	{
+		int i = aqtg_model_find(t->s.m, AQTG_VY, "ias");
+
+		p->ias = i >= 0 ? aqtg_trim_y(t->s.t)[i] : NAN;
+	}
 	return aqtg_tune_lin_run(&p->L, t->s.m, aqtg_trim_x(t->s.t), aqtg_trim_u(t->s.t), e);
 }
 
@@ -167,6 +183,7 @@ static int make_points(tune *t, aqtg_err *e)
 			t->conditions[t->nconditions++] = defaults[i];
 	snprintf(t->design_pt.condition, sizeof t->design_pt.condition, "%s", t->design);
 	snprintf(t->design_pt.label, sizeof t->design_pt.label, "%s", t->design);
+	t->design_pt.speed = -1;
 	if ((rc = trim_point(t, &t->design_pt, e)) < 0)
 		return rc;
 	if (!t->design_pt.trimmed)
@@ -177,6 +194,7 @@ static int make_points(tune *t, aqtg_err *e)
 			point *p = &t->pts[t->npts++];
 
 			snprintf(p->condition, sizeof p->condition, "%s", t->conditions[i]);
+			p->speed = t->nspeeds ? k : -1;
 			if (t->nspeeds) {
 				snprintf(p->extra, sizeof p->extra, "ias=%gkt", t->speeds[k]);
 				snprintf(p->label, sizeof p->label, "%s at %g kt", t->conditions[i],
@@ -387,21 +405,47 @@ static const char *pilot_input(const tune *t, const tloop *l)
 	return l->info.command;
 }
 
-static int full_plant(const tune *t, const tloop *l, const aqtg_tune_lin *L, aqtg_tune_plant *p,
+/* The gains l flies at pt: for a scheduled loop, its schedule at the
+ * point's trim speed, as aqtg run interpolates it (a map point's own
+ * speed's set; linear between speeds, held beyond the ends). */
+static const double *gains_at(const tune *t, const tloop *l, const point *pt, double buf[3])
+{
+	double v;
+	int j = 1, n = t->nspeeds;
+
+	if (!l->scheduled)
+		return l->g;
+	if (pt->speed >= 0)
+		return l->sg[pt->speed];
+	v = pt->ias / KT;
+	if (!(v > t->speeds[0]))
+		return l->sg[0];
+	if (v >= t->speeds[n - 1])
+		return l->sg[n - 1];
+	while (v > t->speeds[j])
+		j++;
+	for (int c = 0; c < 3; c++)
+		buf[c] = l->sg[j - 1][c] + (v - t->speeds[j - 1]) / (t->speeds[j] - t->speeds[j - 1]) *
+			 (l->sg[j][c] - l->sg[j - 1][c]);
+	return buf;
+}
+
+static int full_plant(const tune *t, const tloop *l, const point *pt, aqtg_tune_plant *p,
 		      aqtg_err *e);
 
 /* The plant of l with its held loop closed on the model (reference 0). */
-static int held_plant(const tune *t, const tloop *l, const aqtg_tune_lin *L, aqtg_tune_plant *p,
+static int held_plant(const tune *t, const tloop *l, const point *pt, aqtg_tune_plant *p,
 		      aqtg_err *e)
 {
+	const aqtg_tune_lin *L = &pt->L;
 	const tloop *h = &t->loops[l->with];
 	aqtg_tune_plant ph, own;
 	aqtg_pid pid;
-	double *b2, *c2;
+	double *b2, *c2, gb[3];
 	int rc;
 
 	memset(&own, 0, sizeof own);
-	if ((rc = full_plant(t, h, L, &ph, e)) < 0)
+	if ((rc = full_plant(t, h, pt, &ph, e)) < 0)
 		return rc;
 	b2 = aqtg_calloc(2 * ph.n, sizeof *b2);
 	c2 = b2 + ph.n;
@@ -414,7 +458,7 @@ static int held_plant(const tune *t, const tloop *l, const aqtg_tune_lin *L, aqt
 		goto done;
 	memcpy(b2, own.b, own.n * sizeof *b2);
 	memcpy(c2, own.c, own.n * sizeof *c2);
-	aqtg_tune_pid(h->g, &h->o, &pid);
+	aqtg_tune_pid(gains_at(t, h, pt, gb), &h->o, &pid);
 	rc = aqtg_tune_close_input(&ph, &pid, b2, c2, own.d, p, e);
 done:
 	aqtg_free(b2);
@@ -425,21 +469,22 @@ done:
 
 /* The full plant of loop l at a point, its inner loops closed with their
  * chosen gains: the model's states first, then two per inner loop. */
-static int full_plant(const tune *t, const tloop *l, const aqtg_tune_lin *L, aqtg_tune_plant *p,
+static int full_plant(const tune *t, const tloop *l, const point *pt, aqtg_tune_plant *p,
 		      aqtg_err *e)
 {
+	const aqtg_tune_lin *L = &pt->L;
 	const tloop *in;
 	aqtg_tune_plant pin;
 	aqtg_pid pid;
-	double *c2, d2;
+	double *c2, d2, gb[3];
 	int rc;
 
 	if (l->with >= 0)
-		return held_plant(t, l, L, p, e);
+		return held_plant(t, l, pt, p, e);
 	if (l->inner < 0)
 		return aqtg_tune_lin_plant(L, l->info.command, l->info.measure, p, e);
 	in = &t->loops[l->inner];
-	if ((rc = full_plant(t, in, L, &pin, e)) < 0)
+	if ((rc = full_plant(t, in, pt, &pin, e)) < 0)
 		return rc;
 	c2 = aqtg_calloc(pin.n, sizeof *c2);
 	if (!c2) {
@@ -447,7 +492,7 @@ static int full_plant(const tune *t, const tloop *l, const aqtg_tune_lin *L, aqt
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
 	}
 	if ((rc = aqtg_tune_lin_output(L, l->info.measure, pilot_input(t, l), c2, &d2, e)) == 0) {
-		aqtg_tune_pid(in->g, &in->o, &pid);
+		aqtg_tune_pid(gains_at(t, in, pt, gb), &in->o, &pid);
 		rc = aqtg_tune_close(&pin, &pid, c2, d2, p, e);
 	}
 	aqtg_free(c2);
@@ -461,7 +506,7 @@ static int loop_plant(const tune *t, const tloop *l, const point *pt, aqtg_tune_
 	double *xs;
 	int rc;
 
-	if ((rc = full_plant(t, l, &pt->L, p, e)) < 0)
+	if ((rc = full_plant(t, l, pt, p, e)) < 0)
 		return rc;
 	xs = aqtg_calloc(p->n, sizeof *xs);
 	if (!xs)
@@ -480,6 +525,53 @@ static int evaluate(const tloop *l, const aqtg_tune_plant *p, const double g[3],
 
 	aqtg_tune_pid(g, &l->o, &pid);
 	return aqtg_tune_evaluate_effort(p, &pid, l->o.horizon, ev, e);
+}
+
+static int ev_good(const tloop *l, const aqtg_tune_eval *ev);
+static int tracks(const tloop *l, const aqtg_tune_eval *ev);
+
+/* Whether l's one set of gains holds at every map point. */
+static int map_holds(const tune *t, const tloop *l)
+{
+	for (int k = 0; k < t->npts; k++)
+		if (l->ok[k] && !(ev_good(l, &l->ev[k]) && tracks(l, &l->ev[k])))
+			return 0;
+	return 1;
+}
+
+/* One set of gains per speed of the map, each for the worst of the
+ * configurations at that speed: the better of a local search from the
+ * design point's optimum and a global one.  The map's points are then
+ * evaluated with their speed's gains. */
+static int schedule_loop(tune *t, tloop *l, const aqtg_tune_plant *const *map, const int *idx,
+			 int nm, aqtg_err *e)
+{
+	double gb[3];
+	int rc;
+
+	for (int s = 0; s < t->nspeeds; s++) {
+		const aqtg_tune_plant *sp[MAXP];
+		double g[3], w, g2[3], w2;
+		int n = 0;
+
+		for (int k = 0; k < nm; k++)
+			if (t->pts[idx[k]].speed == s)
+				sp[n++] = map[k];
+		memcpy(l->sg[s], l->g, sizeof l->g);
+		if (!n)
+			continue;
+		/* from the design's own optimum, and a global search: the
+		 * single set that failed is a poor start */
+		TRYC(aqtg_tune_optimise(sp, (size_t)n, &l->o, l->g_design, g, &w, e));
+		TRYC(aqtg_tune_optimise(sp, (size_t)n, &l->o, NULL, g2, &w2, e));
+		if (w2 < w)
+			memcpy(g, g2, sizeof g);
+		memcpy(l->sg[s], g, sizeof g);
+	}
+	l->scheduled = 1;
+	for (int k = 0; k < nm; k++)
+		TRYC(evaluate(l, map[k], gains_at(t, l, &t->pts[idx[k]], gb), &l->ev[idx[k]], e));
+	return 0;
 }
 
 static int tune_loop(tune *t, tloop *l, aqtg_err *e)
@@ -546,6 +638,13 @@ static int tune_loop(tune *t, tloop *l, aqtg_err *e)
 		if ((rc = evaluate(l, map[k], l->g, &l->ev[idx[k]], e)) < 0)
 			goto done;
 		l->ok[idx[k]] = 1;
+	}
+	if (t->schedule && t->nspeeds >= 2 && !map_holds(t, l)) {
+		double gb[3];
+
+		if ((rc = schedule_loop(t, l, map, idx, nm, e)) < 0 ||
+		    (rc = evaluate(l, &dp, gains_at(t, l, &t->design_pt, gb), &l->ev_design, e)) < 0)
+			goto done;
 	}
 	l->done = 1;
 done:
@@ -619,6 +718,9 @@ static int report_loop(const tune *t, const tloop *l)
 	       l->info.command_is_loop ? ".reference" : "", l->with >= 0 ? ", with " : "",
 	       l->with >= 0 ? t->loops[l->with].info.name : "", l->g[0], l->g[1], l->g[2],
 	       l->o.horizon, l->worst);
+	for (int k = 0; l->scheduled && k < t->nspeeds; k++)
+		printf("  scheduled: at %g kt kp %.6g ki %.6g kd %.6g\n", t->speeds[k], l->sg[k][0],
+		       l->sg[k][1], l->sg[k][2]);
 	snprintf(lab, sizeof lab, "%s (design)", t->design_pt.label);
 	print_ev(lab, &l->ev_design, l);
 	for (int k = -1; k < t->npts; k++) {
@@ -731,8 +833,16 @@ static int write_gains(const tune *t, const char *path, aqtg_err *e)
 
 		if (!l->done)
 			continue;
-		fprintf(f, "  %s:\n    kp: %.6g\n    ki: %.6g\n    kd: %.6g\n", l->info.name,
-			l->g[0], l->g[1], l->g[2]);
+		fprintf(f, "  %s:\n", l->info.name);
+		if (l->scheduled) {
+			fprintf(f, "    schedule:\n");
+			for (int k = 0; k < t->nspeeds; k++)
+				fprintf(f, "      - {ias: %g kt, kp: %.6g, ki: %.6g, kd: %.6g}\n",
+					t->speeds[k], l->sg[k][0], l->sg[k][1], l->sg[k][2]);
+		} else {
+			fprintf(f, "    kp: %.6g\n    ki: %.6g\n    kd: %.6g\n", l->g[0], l->g[1],
+				l->g[2]);
+		}
 		fprintf(f, "    error_unit: %s\n", measure_unit(t, l));
 		fprintf(f, "    derivative_filter: %g s\n", l->o.tf);
 		fprintf(f, "    source: \"aqtg tune %s, %s, designed at %s (horizon %g s), "
@@ -759,8 +869,9 @@ static int write_gains(const tune *t, const char *path, aqtg_err *e)
 
 /* One point's step and impulse responses, and the step's command, into the
  * current group. */
-static int write_point(aqtg_h5w *w, const tloop *l, const aqtg_tune_plant *p,
-		       const char *label, const aqtg_tune_eval *ev, aqtg_err *e)
+static int write_point(aqtg_h5w *w, const tloop *l, const double g[3],
+		       const aqtg_tune_plant *p, const char *label, const aqtg_tune_eval *ev,
+		       aqtg_err *e)
 {
 	double *buf = aqtg_calloc(3 * NRESP, sizeof *buf), *ys, *yi;
 	aqtg_pid pid;
@@ -770,11 +881,12 @@ static int write_point(aqtg_h5w *w, const tloop *l, const aqtg_tune_plant *p,
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
 	ys = buf + NRESP;
 	yi = ys + NRESP;
-	aqtg_tune_pid(l->g, &l->o, &pid);
+	aqtg_tune_pid(g, &l->o, &pid);
 	for (int k = 0; k < NRESP; k++)
 		buf[k] = l->o.horizon * k / (NRESP - 1);
 	if ((rc = aqtg_tune_responses(p, &pid, l->o.horizon, NRESP, ys, yi, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_string(w, NULL, "point", label, e)) == 0 &&
+	    (rc = aqtg_h5w_attr_doubles(w, NULL, "gains", g, 3, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "J", ev->J, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_int(w, NULL, "stable", ev->stable, e)) == 0 &&
 	    (rc = aqtg_h5w_attr_double(w, NULL, "gain_margin_db", ev->gm_db, e)) == 0 &&
@@ -796,6 +908,7 @@ static int write_loop_responses(aqtg_h5w *w, const tune *t, const tloop *l, aqtg
 {
 	aqtg_tune_plant p;
 	char name[32];
+	double gb[3];
 	int rc;
 
 	TRYC(aqtg_h5w_group_begin(w, l->info.name, e));
@@ -809,7 +922,8 @@ static int write_loop_responses(aqtg_h5w *w, const tune *t, const tloop *l, aqtg
 		snprintf(name, sizeof name, k < 0 ? "design" : "point_%d", k);
 		TRYC(aqtg_h5w_group_begin(w, name, e));
 		TRYC(loop_plant(t, l, pt, &p, e));
-		rc = write_point(w, l, &p, pt->label, k < 0 ? &l->ev_design : &l->ev[k], e);
+		rc = write_point(w, l, gains_at(t, l, pt, gb), &p, pt->label,
+				 k < 0 ? &l->ev_design : &l->ev[k], e);
 		aqtg_tune_plant_release(&p);
 		if (rc < 0)
 			return rc;
@@ -849,6 +963,9 @@ static int parse_speeds(tune *t, const char *list, aqtg_err *e)
 		if (end == p || !(v > 0) || (*end && strcmp(end, "kt")) || t->nspeeds >= MAXC)
 			return aqtg_error(e, AQTG_EINPUT, "--speeds: expected speeds in kt, "
 					  "found '%s'", p);
+		if (t->nspeeds && !(v > t->speeds[t->nspeeds - 1]))
+			return aqtg_error(e, AQTG_EINPUT, "--speeds: expected increasing speeds, "
+					  "found %g after %g", v, t->speeds[t->nspeeds - 1]);
 		t->speeds[t->nspeeds++] = v;
 	}
 	return 0;
@@ -873,6 +990,7 @@ int aqtg_cmd_tune(int argc, char **argv)
 		{ "design", required_argument, NULL, 'd' },
 		{ "speeds", required_argument, NULL, 'S' },
 		{ "horizon", required_argument, NULL, 'H' },
+		{ "schedule", no_argument, NULL, 's' },
 		{ "quick", no_argument, NULL, 'Q' },
 		{ "with", required_argument, NULL, 'W' },
 		{ "conditions", required_argument, NULL, 'P' },
@@ -915,6 +1033,7 @@ int aqtg_cmd_tune(int argc, char **argv)
 				t.horizons[t.nhorizons++] = optarg;
 			break;
 		case 'Q': t.quick = 1; break;
+		case 's': t.schedule = 1; break;
 		case 'W':
 			if (t.nwiths < MAXL)
 				t.withs[t.nwiths++] = optarg;

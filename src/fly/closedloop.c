@@ -295,12 +295,16 @@ static int bind_limits(const aqtg_closedloop *cl, bloop *L, aqtg_quantity q, aqt
 	return 0;
 }
 
-static int bind_gains(const aqtg_gains *g, bloop *L, aqtg_quantity eq, aqtg_quantity cq,
-		      aqtg_err *e)
+/* A loop with a schedule flies the gains of the trim's indicated airspeed
+ * throughout the case: the maneuvers leave their trim speed, but the gains
+ * of an autopilot that stays the same through a test are what a QTG asks. */
+static int bind_gains(const aqtg_closedloop *cl, const aqtg_gains *g, bloop *L,
+		      aqtg_quantity eq, aqtg_quantity cq, aqtg_err *e)
 {
 	const aqtg_gain_def *gd = find_gains(g, L->def->name);
+	int ias = aqtg_model_find(cl->m, AQTG_VY, "ias");
 	char what[300];
-	double es, cs, f;
+	double es, cs, f, k[3];
 	int rc;
 
 	if (!gd)
@@ -312,12 +316,16 @@ static int bind_gains(const aqtg_gains *g, bloop *L, aqtg_quantity eq, aqtg_quan
 	snprintf(what, sizeof what, "the command of loop '%s'", L->def->name);
 	TRY(aqtg_qtext_unit(&gd->command_unit, cq, what, &cs, e));
 	f = cs / es;
-	L->pid.kp = gd->kp * f;
-	L->pid.ki = gd->ki * f;
-	L->pid.kd = gd->kd * f;
+	if (gd->nsched && ias < 0)
+		return aqtg_error(e, AQTG_EINPUT, "loop '%s': its gains are scheduled over ias, "
+				  "an output this aircraft's model does not have", L->def->name);
+	aqtg_gain_def_at(gd, ias >= 0 ? cl->y0[ias] : NAN, k);
+	L->pid.kp = k[0] * f;
+	L->pid.ki = k[1] * f;
+	L->pid.kd = k[2] * f;
 	L->pid.tf = gd->filter_time > 0 ? gd->filter_time :
 		    L->def->filter_time > 0 ? L->def->filter_time :
-		    gd->kd != 0 ? AQTG_PID_DEFAULT_FILTER : 0;
+		    k[2] != 0 ? AQTG_PID_DEFAULT_FILTER : 0;
 	L->pid.tt = L->def->tracking_time > 0 ? L->def->tracking_time :
 		    L->pid.kp != 0 && L->pid.ki != 0 ? fabs(L->pid.kp / L->pid.ki) : 1;
 	L->pid.anti_windup = L->def->anti_windup;
@@ -429,7 +437,7 @@ static int bind_loops(aqtg_closedloop *cl, const aqtg_controllers *c, const aqtg
 			cq = aqtg_quantity_from_si(L->cmd_units);
 		}
 		TRY(bind_limits(cl, L, cq, e));
-		TRY(bind_gains(g, L, eq, cq, e));
+		TRY(bind_gains(cl, g, L, eq, cq, e));
 		if (L->def->wrap && eq != AQTG_Q_ANGLE)
 			return aqtg_error(e, AQTG_EINPUT, "loop '%s': wrap: is for an angle, and "
 					  "'%s' is in %s", L->def->name, L->def->measure, L->ref_units);

@@ -384,10 +384,47 @@ void aqtg_controllers_info(const aqtg_controllers *c, size_t i, aqtg_loop_info *
 
 /* ---- the gains file ---- */
 
+/* schedule: [{ias: 62 kt, kp: .., ki: .., kd: ..}, ...], ias increasing. */
+static int read_schedule_gains(const aqtg_ynode *n, aqtg_gain_def *g, aqtg_err *e)
+{
+	static const char *const keys[] = { "ias", "kp", "ki", "kd", NULL };
+	double zero = 0;
+	int rc;
+
+	TRY(aqtg_y_expect(n, AQTG_Y_SEQ, e));
+	if (n->n < 2)
+		return aqtg_y_error(e, n, "a schedule needs at least 2 points, found %zu", n->n);
+	g->sched_ias = aqtg_calloc(n->n, sizeof *g->sched_ias);
+	g->sched_k = aqtg_calloc(n->n, sizeof *g->sched_k);
+	if (!g->sched_ias || !g->sched_k)
+		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
+	g->nsched = n->n;
+	for (size_t i = 0; i < n->n; i++) {
+		const aqtg_ynode *p = n->items[i];
+
+		TRY(aqtg_y_expect(p, AQTG_Y_MAP, e));
+		TRY(aqtg_y_check_keys(p, keys, e));
+		TRY(aqtg_y_get_number(p, "ias", AQTG_Q_SPEED, AQTG_Y_POSITIVE, NULL,
+				      &g->sched_ias[i], e));
+		if (i > 0 && !(g->sched_ias[i] > g->sched_ias[i - 1]))
+			return aqtg_y_error(e, aqtg_y_find(p, "ias"), "the schedule's ias must "
+					    "increase from point to point");
+		TRY(aqtg_y_get_number(p, "kp", AQTG_Q_DIMENSIONLESS, AQTG_Y_ANY, &zero,
+				      &g->sched_k[i][0], e));
+		TRY(aqtg_y_get_number(p, "ki", AQTG_Q_DIMENSIONLESS, AQTG_Y_ANY, &zero,
+				      &g->sched_k[i][1], e));
+		TRY(aqtg_y_get_number(p, "kd", AQTG_Q_DIMENSIONLESS, AQTG_Y_ANY, &zero,
+				      &g->sched_k[i][2], e));
+	}
+	memcpy(&g->kp, g->sched_k[0], sizeof g->sched_k[0]);
+	return 0;
+}
+
 static int read_gain(const aqtg_ynode *n, aqtg_gain_def *g, aqtg_err *e)
 {
 	static const char *const keys[] = {
-		"kp", "ki", "kd", "error_unit", "command_unit", "derivative_filter", "tuning", NULL
+		"kp", "ki", "kd", "error_unit", "command_unit", "derivative_filter", "tuning",
+		"schedule", NULL
 	};
 	const aqtg_ynode *v;
 	double zero = 0;
@@ -408,6 +445,11 @@ static int read_gain(const aqtg_ynode *n, aqtg_gain_def *g, aqtg_err *e)
 	}
 	if ((v = aqtg_y_find(n, "source")))
 		TRY(aqtg_fly_strdup(v, &g->source, e));
+	if ((v = aqtg_y_find(n, "schedule"))) {
+		if (aqtg_y_find(n, "kp") || aqtg_y_find(n, "ki") || aqtg_y_find(n, "kd"))
+			return aqtg_y_error(e, v, "give kp, ki and kd or a schedule, not both");
+		TRY(read_schedule_gains(v, g, e));
+	}
 	return aqtg_y_get_number(n, "derivative_filter", AQTG_Q_TIME, AQTG_Y_NONNEG, &zero,
 				 &g->filter_time, e);
 }
@@ -492,6 +534,8 @@ void aqtg_gains_destroy(aqtg_gains *g)
 		aqtg_qtext_release(&g->loops[i].error_unit);
 		aqtg_qtext_release(&g->loops[i].command_unit);
 		aqtg_free(g->loops[i].source);
+		aqtg_free(g->loops[i].sched_ias);
+		aqtg_free(g->loops[i].sched_k);
 	}
 	aqtg_free(g->loops);
 	aqtg_free(g->aircraft);
@@ -513,7 +557,46 @@ void aqtg_gains_info(const aqtg_gains *g, size_t i, aqtg_gain_info *out)
 	const aqtg_gain_def *d = &g->loops[i];
 
 	*out = (aqtg_gain_info){ d->loop, d->kp, d->ki, d->kd, d->error_unit.text,
-				 d->command_unit.text, d->filter_time, d->source };
+				 d->command_unit.text, d->filter_time, d->source, d->nsched };
+}
+
+void aqtg_gain_def_at(const aqtg_gain_def *d, double ias, double k[3])
+{
+	size_t j = 1;
+
+	if (!d->nsched) {
+		k[0] = d->kp;
+		k[1] = d->ki;
+		k[2] = d->kd;
+		return;
+	}
+	if (!(ias > d->sched_ias[0])) {   /* below the first point, or NaN */
+		memcpy(k, d->sched_k[0], sizeof d->sched_k[0]);
+		return;
+	}
+	if (ias >= d->sched_ias[d->nsched - 1]) {
+		memcpy(k, d->sched_k[d->nsched - 1], sizeof d->sched_k[0]);
+		return;
+	}
+	while (ias > d->sched_ias[j])
+		j++;
+	{
+		double f = (ias - d->sched_ias[j - 1]) / (d->sched_ias[j] - d->sched_ias[j - 1]);
+
+		for (int c = 0; c < 3; c++)
+			k[c] = d->sched_k[j - 1][c] + f * (d->sched_k[j][c] - d->sched_k[j - 1][c]);
+	}
+}
+
+void aqtg_gains_info_at(const aqtg_gains *g, size_t i, double ias, aqtg_gain_info *out)
+{
+	double k[3];
+
+	aqtg_gains_info(g, i, out);
+	aqtg_gain_def_at(&g->loops[i], ias, k);
+	out->kp = k[0];
+	out->ki = k[1];
+	out->kd = k[2];
 }
 
 /* ---- the PID law ---- */

@@ -89,11 +89,17 @@ typedef struct aqtg_gain_info {
 	const char *command_unit; /* as written; NULL: SI */
 	double filter_time;       /* s, 0 when not given */
 	const char *source;       /* the loop's source:, else the file's; NULL when none */
+	size_t nsched;            /* the points of its schedule over ias; 0: none */
 } aqtg_gain_info;
 
 size_t aqtg_gains_count(const aqtg_gains *g);
-/* Fills *out for loop i < aqtg_gains_count(g) (the strings belong to g). */
+/* Fills *out for loop i < aqtg_gains_count(g) (the strings belong to g);
+ * for a scheduled loop, kp, ki, kd are those of its first point. */
 void aqtg_gains_info(const aqtg_gains *g, size_t i, aqtg_gain_info *out);
+/* The same at the indicated airspeed ias (m/s): a scheduled loop's gains
+ * interpolated linearly between the two points about ias, held at the
+ * ends (a case flies the gains of its trim speed throughout). */
+void aqtg_gains_info_at(const aqtg_gains *g, size_t i, double ias, aqtg_gain_info *out);
 
 /* ---- the PID law ---- */
 

@@ -75,7 +75,14 @@ typedef struct aqtg_gain_def {
 	double filter_time;       /* s, 0: not given */
 	char *source;             /* where the gains came from (the loop's source:,
 				   * else the file's); NULL when neither says */
+	/* A schedule over the indicated airspeed: nsched >= 2 points of
+	 * increasing ias (m/s), each with its kp, ki, kd; 0: kp, ki, kd hold. */
+	size_t nsched;
+	double *sched_ias, (*sched_k)[3];
 } aqtg_gain_def;
+
+/* d's kp, ki, kd at the indicated airspeed ias (m/s), as aqtg_gains_info_at. */
+void aqtg_gain_def_at(const aqtg_gain_def *d, double ias, double k[3]);
 
 struct aqtg_gains {
 	char *aircraft;

@@ -136,13 +136,17 @@ static int write_validation(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 static int write_gains(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 {
 	size_t ng = aqtg_gains_count(c->gains);
+	double ias = NAN;
 	int written = 0, rc;
 
+	for (size_t i = 0; i < c->trim_y.n; i++)
+		if (!strcmp(c->trim_y.names[i], "ias"))
+			ias = c->trim_y.v[i];
 	for (size_t i = 0; i < ng; i++) {
 		aqtg_gain_info gi;
 		char ref[160];
 
-		aqtg_gains_info(c->gains, i, &gi);
+		aqtg_gains_info_at(c->gains, i, ias, &gi);
 		snprintf(ref, sizeof ref, "%s_reference", gi.loop);
 		if (aqtg_rec_find(c->rec, ref) < 0)
 			continue;
@@ -157,6 +161,8 @@ static int write_gains(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 					 e));
 		TRY(aqtg_h5w_attr_double(w, ".", "derivative_filter", gi.filter_time, e));
 		TRY(aqtg_h5w_attr_string(w, ".", "source", gi.source ? gi.source : "", e));
+		if (gi.nsched)
+			TRY(aqtg_h5w_attr_double(w, ".", "scheduled_at_ias", ias, e));
 		TRY(aqtg_h5w_group_end(w, e));
 	}
 	return written ? aqtg_h5w_group_end(w, e) : 0;

@@ -988,7 +988,9 @@ static void all_gains(aqtg_report *r)
 			const report_gain *x = &r->c[i].gains[k];
 			size_t j = 0;
 
-			while (j < n && strcmp(g[j]->loop, x->loop))
+			/* a scheduled loop: a row per set of gains flown */
+			while (j < n && (strcmp(g[j]->loop, x->loop) || g[j]->kp != x->kp ||
+					 g[j]->ki != x->ki || g[j]->kd != x->kd))
 				j++;
 			if (j == n)
 				g[n++] = x;

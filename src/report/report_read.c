@@ -164,6 +164,31 @@ static int read_modes(aqtg_h5r *h, report_case *c, aqtg_err *e)
 }
 
 /* The gains of the case's loops (aqtg-results(5), gains), if kept. */
+
+/* A loop scheduled over the indicated airspeed flew the gains of its
+ * case's trim speed: said with the source, in kt. */
+static int scheduled(aqtg_h5r *h, const char *p, report_gain *g, aqtg_err *e)
+{
+	aqtg_h5_kind kind;
+	size_t n, len;
+	double ias;
+	char num[AQTG_TEX_NUM_MAX], *s;
+	int rc;
+
+	if (aqtg_h5r_attr_info(h, p, "scheduled_at_ias", &kind, &n, e) < 0)
+		return 0;
+	TRY(aqtg_h5r_attr_double(h, p, "scheduled_at_ias", &ias, e));
+	aqtg_tex_fmt_num(num, ias * 3600 / 1852, 4);
+	len = (g->source ? strlen(g->source) : 0) + strlen(num) + 64;
+	if (!(s = aqtg_calloc(len, 1)))
+		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
+	snprintf(s, len, "%s%sscheduled over IAS: the gains at the trim's %s kt",
+		 g->source ? g->source : "", g->source && g->source[0] ? "; " : "", num);
+	aqtg_free(g->source);
+	g->source = s;
+	return 0;
+}
+
 static int read_gains(aqtg_h5r *h, report_case *c, aqtg_err *e)
 {
 	int rc;
@@ -188,6 +213,7 @@ static int read_gains(aqtg_h5r *h, report_case *c, aqtg_err *e)
 		TRY(text_attr(h, p, "error_unit", 0, &g->error_unit, e));
 		TRY(text_attr(h, p, "command_unit", 0, &g->command_unit, e));
 		TRY(text_attr(h, p, "source", 0, &g->source, e));
+		TRY(scheduled(h, p, g, e));
 	}
 	return 0;
 }

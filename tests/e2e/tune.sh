@@ -5,7 +5,8 @@
 # model with aqtg's own simulation settles as the linear design predicts:
 # a 10 deg bank step at cruise, a 10 deg heading step at approach; the
 # shipped PA-34 gains found again, stable with margins and damping at every
-# map point; a loop that cannot be made stable (exit 1); bad usage.
+# map point; a schedule over speed that aqtg run interpolates; a loop that
+# cannot be made stable (exit 1); bad usage.
 . "$top_srcdir/tests/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -92,6 +93,60 @@ check "  and its 18 gains are those found again, to 0.1 %" eval \
 	            if (d > 1e-3 * a + 1e-9) bad = 1 } END { exit bad }'"'"''
 check "  the heading loop proportional only, as its structure: says" eval \
 	'sed -n "/^  psi_phi:/,/^  [a-z]/p" "$tmp/all.yaml" | grep -q "^    ki: 0$"'
+
+# A schedule over speed: the C172P's heading loop over 80-140 kt, where one
+# proportional gain does not hold (a bank turns the heading at g tan(phi)/V,
+# so the gain that holds it grows with the speed).  aqtg run flies a case
+# with the gains of its trim speed, interpolated between the points.
+run_aqtg tune "$top_srcdir/aircraft/c172p" --loop psi_phi --speeds 80,100,140 --schedule --quick \
+	-o "$tmp/sched.yaml"
+check "tune --schedule the C172P's heading loop: exit 0 ($rc)" [ "$rc" -eq 0 ]
+sched=$(sed -n '/^  psi_phi:/,/^    error_unit/p' "$tmp/sched.yaml" |
+	sed -n 's/^ *- {ias: \([0-9.]*\) kt, kp: \([-0-9.e]*\),.*/\1 \2/p' | tr '\n' ' ')
+check "  a schedule of three points, kp growing with the speed ($sched)" eval \
+	'echo "$sched" | awk "{ exit !(NF == 6 && \$1 == 80 && \$3 == 100 && \$5 == 140 &&
+		0 < \$2 && \$2 < \$4 && \$4 < \$6) }"'
+run_aqtg check "$tmp/sched.yaml"
+check "  aqtg check accepts it" [ "$rc" -eq 0 ]
+cp -r "$top_srcdir/aircraft/c172p" "$tmp/c172p"
+chmod -R u+w "$tmp/c172p"
+cp "$tmp/sched.yaml" "$tmp/c172p/gains.yaml"
+cat > "$tmp/plan2.yaml" <<EOP
+kind: testplan
+name: schedcheck
+title: a scheduled heading loop
+aircraft: $tmp/c172p
+controllers: $top_srcdir/testplans/controllers.yaml
+trim_kinds: $top_srcdir/testplans/trim-kinds.yaml
+sample_rate: 20 Hz
+cases:
+  - id: heading_step
+    test: 2d(2)
+    title: heading step
+    condition: cruise
+    duration: 60 s
+    loops: [psi_phi, phi_wheel]
+    inputs:
+      - {input: psi_phi.reference, step: 10 deg, at: 1 s}
+    evaluate:
+      - {name: heading settled, extract: snapshot, of: psi, from: 49.9 s, to: 50.1 s, range: [9 deg, 11 deg]}
+EOP
+run_aqtg run "$tmp/plan2.yaml" -o "$tmp/out2"
+check "  a plan flies it (exit $rc), the heading step settles" [ "$rc" -eq 0 ]
+if command -v h5dump >/dev/null 2>&1; then
+	h=$tmp/out2/schedcheck.h5
+	at=$(h5dump -m %.15g -a "/heading_step/gains/psi_phi/scheduled_at_ias" "$h" | awk '/\(0\):/ { print $2 }')
+	kp=$(h5dump -m %.15g -a "/heading_step/gains/psi_phi/kp" "$h" | awk '/\(0\):/ { print $2 }')
+	want=$(echo "$sched" | awk -v v="$at" '{ kt = v * 3600 / 1852
+		for (i = 1; i < NF - 2; i += 2)
+			if (kt >= $i && kt <= $(i + 2)) {
+				f = (kt - $i) / ($(i + 2) - $i)
+				printf "%.9g", $(i + 1) + f * ($(i + 3) - $(i + 1))
+				exit
+			} }')
+	check "  the case flew kp $kp at its trim's $at m/s: the schedule interpolated there ($want)" \
+		awk -v a="$kp" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b != "" && d < 1e-6 * b) }'
+fi
 
 # A loop that cannot hold: the C172P's speed loop without the bank loop
 # under it leaves the spiral diverging (exit 1, the points named).

@@ -433,9 +433,48 @@ static void test_bind_errors(void)
 	world_free(&w);
 }
 
+/* A loop whose gains are scheduled over ias flies those of the trim's
+ * speed, interpolated, in the gains file's units (deg of error here). */
+static void test_schedule(void)
+{
+	static const char *const loops[] = { "phi_wheel" };
+	static const char text[] =
+		"kind: gains\nloops:\n  phi_wheel:\n    error_unit: deg\n    schedule:\n"
+		"      - {ias: 80 kt, kp: 0.01, ki: 0.002, kd: 0.004}\n"
+		"      - {ias: 160 kt, kp: 0.03, ki: 0.006, kd: 0.002}\n";
+	aqtg_closedloop *cl = NULL;
+	aqtg_gains *g = NULL;
+	aqtg_ydoc *doc = NULL;
+	world w;
+	aqtg_err e;
+	double ias, f;
+
+	if (world_load(&w, "pa34", 120 * KT, &e) < 0 ||
+	    aqtg_ydoc_load_string(&doc, "g.yaml", text, strlen(text), &e) < 0 ||
+	    aqtg_gains_from_yaml(aqtg_ydoc_root(doc), &g, &e) < 0 ||
+	    aqtg_closedloop_create(w.m, w.c, g, &(aqtg_trim_point){ w.x, w.u, w.y }, loops, 1,
+				   NULL, &cl, &e) < 0) {
+		tap_ok(0, "a scheduled loop binds: %s", e.msg);
+	} else {
+		const aqtg_pid *pid = aqtg_closedloop_loop_pid(cl, 0);
+
+		ias = w.y[aqtg_model_find(w.m, AQTG_VY, "ias")];
+		f = (ias / KT - 80) / 80;
+		tap_ok(f > 0 && f < 1, "the trim's %.1f KIAS is inside the schedule", ias / KT);
+		tap_near(pid->kp, (0.01 + f * 0.02) / DEG, 0, 1e-12, "  kp interpolated there, per rad");
+		tap_near(pid->ki, (0.002 + f * 0.004) / DEG, 0, 1e-12, "  ki");
+		tap_near(pid->kd, (0.004 - f * 0.002) / DEG, 0, 1e-12, "  kd");
+	}
+	aqtg_closedloop_destroy(cl);
+	aqtg_gains_destroy(g);
+	aqtg_ydoc_destroy(doc);
+	world_free(&w);
+}
+
 int main(void)
 {
 	test_roll_event();
+	test_schedule();
 	hold_case("pa34", 140, 140 * KT * 1.075);
 	hold_case("pa34", 90, 90 * KT * 1.05);
 	hold_case("c172p", 100, 100 * KT * 1.05);

@@ -305,6 +305,46 @@ static void test_loaders(void)
 	tap_ok(load_gains("kind: controllers\nloops: {}\n", &g, &e) == AQTG_EINPUT,
 	       "gains refused: a controllers file");
 	tap_contains(e.msg, "expected kind: gains", "  message");
+	/* A schedule over ias: linear between its points, held at the ends. */
+	{
+		static const double kt = 1852.0 / 3600;
+		aqtg_gain_info gi;
+
+		tap_ok(load_gains("kind: gains\nloops:\n  a:\n    schedule:\n"
+				  "      - {ias: 80 kt, kp: -2, ki: -1, kd: 0}\n"
+				  "      - {ias: 120 kt, kp: -6, ki: -2, kd: 1}\n"
+				  "      - {ias: 140 kt, kp: -7}\n", &g, &e) == 0,
+		       "a gains schedule over ias loads");
+		aqtg_gains_info_at(g, 0, 100 * kt, &gi);
+		tap_ok(gi.nsched == 3 && fabs(gi.kp + 4) < 1e-12 && fabs(gi.ki + 1.5) < 1e-12 &&
+		       fabs(gi.kd - 0.5) < 1e-12, "  at 100 kt, half way: kp -4, ki -1.5, kd 0.5 "
+		       "(%.15g %.15g %.15g)", gi.kp, gi.ki, gi.kd);
+		aqtg_gains_info_at(g, 0, 130 * kt, &gi);
+		tap_near(gi.kp, -6.5, 1e-12, 0, "  at 130 kt, between the second and third");
+		tap_near(gi.ki, -1, 1e-12, 0, "  ki to the third point's 0 (not given: 0)");
+		aqtg_gains_info_at(g, 0, 60 * kt, &gi);
+		tap_ok(gi.kp == -2 && gi.ki == -1, "  below the first point: held at it");
+		aqtg_gains_info_at(g, 0, 200 * kt, &gi);
+		tap_ok(gi.kp == -7 && gi.ki == 0, "  above the last: held at it");
+		aqtg_gains_destroy(g);
+	}
+	tap_ok(load_gains("kind: gains\nloops:\n  a:\n    kp: 1\n    schedule:\n"
+			  "      - {ias: 80 kt, kp: 1}\n      - {ias: 90 kt, kp: 2}\n", &g, &e) ==
+	       AQTG_EINPUT, "refused: kp and a schedule");
+	tap_contains(e.msg, "not both", "  message");
+	tap_ok(load_gains("kind: gains\nloops:\n  a:\n    schedule:\n"
+			  "      - {ias: 90 kt, kp: 1}\n      - {ias: 80 kt, kp: 2}\n", &g, &e) ==
+	       AQTG_EINPUT, "refused: a schedule whose ias does not increase");
+	tap_contains(e.msg, "g.yaml:6:15: loops.a.schedule[1].ias: the schedule's ias must increase",
+		     "  message with the place");
+	tap_ok(load_gains("kind: gains\nloops:\n  a:\n    schedule:\n"
+			  "      - {ias: 90 kt, kp: 1}\n", &g, &e) == AQTG_EINPUT,
+	       "refused: a schedule of one point");
+	tap_contains(e.msg, "at least 2 points", "  message");
+	tap_ok(load_gains("kind: gains\nloops:\n  a:\n    schedule:\n"
+			  "      - {ias: 90 deg, kp: 1}\n      - {ias: 100 kt, kp: 2}\n", &g, &e) ==
+	       AQTG_EINPUT, "refused: a schedule point's ias not a speed");
+	tap_contains(e.msg, "ias", "  message names the key");
 	/* The shipped files. */
 	aqtg_err_clear(&e);
 	snprintf(path, sizeof path, "%s/testplans/controllers.yaml", top ? top : ".");
