@@ -8,7 +8,7 @@ nobase_dist_pkgdata_DATA += \
 	aircraft/c172p/include/propulsion.yaml aircraft/c172p/README.md \
 	aircraft/c172p/conditions.yaml \
 	aircraft/pa34/gains.yaml aircraft/c172p/gains.yaml testplans/controllers.yaml \
-	aircraft/pa34/gains-thesis.yaml
+	aircraft/pa34/gains-thesis.yaml aircraft/c172p/gains-thesis.yaml
 # The converter that writes them, with its per-aircraft mappings (in the
 # tarball, not installed; EXTRA_DIST is set later in Makefile.am, so these
 # use their own variables).

@@ -1,71 +1,95 @@
-# Autopilot gains of the Cessna 172P for the loops of testplans/controllers.yaml
-# (format: aqtg-controllers(5), section GAINS).  A starting point from the thesis;
-# a later issue replaces them with gains identified on this aircraft.
+# Autopilot gains of c172p identified by aqtg tune (format: aqtg-controllers(5)).
+# Written by: aqtg tune --loop ias_column --loop psi_phi --loop beta_pedal --loop gamma_column -o aircraft/c172p/gains.yaml aircraft/c172p
+# (those four loops and phi_wheel under them), then phi_pedal copied from gains-thesis.yaml: see its notes.
 kind: gains
 aircraft: c172p
-source: "thesis Table 5 (Applied controller gains), converted to aqtg's conventions as the notes say"
-notes: >-
-  Conversion of the thesis's Table 5 (units not stated there).
-  (1) Signs: aqtg's error is reference minus measurement; column +1 is full
-  forward (nose down), pedal +1 is right pedal forward (nose right).  Every
-  loop must oppose its error: too fast needs the column aft (negative), too
-  steep a path the column forward, too much right bank the wheel or the pedal
-  to the left, positive sideslip the right pedal.  The thesis's V and gamma
-  loops and its two pedal loops have the opposite signs (its column is positive
-  aft, its pedal positive for trailing edge left, the usual rudder sign), so
-  those four change sign; bank -> wheel and heading -> bank keep theirs.
-  (2) Units: the thesis flew angles in rad and speeds in m/s (its heading
-  gain of 1 is "1 deg of bank per deg of heading", dimensionless), and its
-  model took the surface deflections (delta_e, delta_a, delta_r, rad) from the
-  pilot controls; its gains are read here as rad of surface per unit of error
-  and divided by this aircraft's mean surface travel per unit of pilot control
-  (the mean of the two half-ranges of the elevator, aileron and rudder tables
-  of aircraft.yaml), which gives column, wheel and pedal per unit of error.
-  Read instead as pilot-control units directly, the gains fly too, but the
-  bank loop is then so soft that the heading cascade hunts at +-10 deg of bank
-  at 90 KIAS; with the surface reading every loop settles in the checks of
-  tests/unit/test_closedloop.c and at 80-140 KIAS.
-  (3) Derivative filter: 0.1 s (aqtg's default), which the thesis does not give.
+source: "aqtg tune 0.1.0, 2026-12-12: the thesis's cost J = int |y_step - 1| dt + int |y_impulse| dt on the linearised aircraft, NLopt DIRECT-L then BOBYQA, gain margin >= 6 dB, phase margin >= 45 deg, damping of the modes the loop moves >= 0.19 (or 80 % of the aircraft's own, if less), minimising the worst point of the map"
+notes: "design point: cruise; map: climb, cruise, approach"
 loops:
   ias_column:
-    kp: 0.09843
-    ki: 0.01438
-    kd: 0.1685
+    kp: 0.310239
+    ki: 0.017388
+    kd: 0.280103
     error_unit: m/s
-    source: "thesis Table 5, V -> column: Kp -0.0438, Ki -0.0064, Kd -0.075"
-    notes: "sign changed; mean elevator travel 0.4450 rad per unit (0.4886, 0.4013)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 30 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 30 s
+      worst_cost: 2.438 s
+      design_optimum: {kp: 0.346849, ki: 0.0179929, kd: 0.278926}
+      map:
+        - {point: "climb", cost_s: 2.375, stable: true, gain_margin_db: 6.02, phase_margin_deg: 64.18, damping: 0.2262, damping_required: 0.19, overshoot_percent: 7.66, settling_s: 5.01}
+        - {point: "cruise", cost_s: 2.435, stable: true, gain_margin_db: 6.227, phase_margin_deg: 63.66, damping: 0.2245, damping_required: 0.1802, overshoot_percent: 8.21, settling_s: 5.19}
+        - {point: "approach", cost_s: 2.438, stable: true, gain_margin_db: 6.335, phase_margin_deg: 58.75, damping: 0.2252, damping_required: 0.19, overshoot_percent: 6.165, settling_s: 4.74}
   phi_wheel:
-    kp: 1.277
-    ki: 0.2803
-    kd: 0.1343
+    kp: 11.4591
+    ki: 0.00319926
+    kd: 1.69413
     error_unit: rad
-    source: "thesis Table 5, bank -> wheel: Kp 0.39, Ki 0.0856, Kd 0.041"
-    notes: "sign kept; mean aileron travel 0.3054 rad per unit (0.3490, 0.2617)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 10 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 10 s
+      worst_cost: 1.38 s
+      design_optimum: {kp: 11.4591, ki: 0.0498119, kd: 1.65114}
+      map:
+        - {point: "climb", cost_s: 1.34, stable: true, gain_margin_db: 59.53, phase_margin_deg: 49.63, damping: 0.03595, damping_required: 0.0303, overshoot_percent: 1.393, settling_s: 1.48}
+        - {point: "cruise", cost_s: 1.332, stable: true, gain_margin_db: .inf, phase_margin_deg: 47.91, damping: 0.07812, damping_required: 0.06362, overshoot_percent: 1.179, settling_s: 1.555}
+        - {point: "approach", cost_s: 1.38, stable: true, gain_margin_db: .inf, phase_margin_deg: 51.07, damping: 0.07063, damping_required: 0.05826, overshoot_percent: 1.442, settling_s: 1.98}
   psi_phi:
-    kp: 1
+    kp: 0.357697
     ki: 0
     kd: 0
     error_unit: rad
-    source: "thesis Table 5, heading -> bank: Kp 1, Ki 0, Kd 0"
-    notes: "sign kept; a bank command in rad per rad of heading error: no surface, no scaling"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 30 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 30 s
+      worst_cost: 13.67 s
+      design_optimum: {kp: 0.414217, ki: 0, kd: 0}
+      map:
+        - {point: "climb", cost_s: 13.09, stable: true, gain_margin_db: 14.49, phase_margin_deg: 88.45, damping: 0.1872, damping_required: 0.1815, overshoot_percent: 0, settling_s: .inf}
+        - {point: "cruise", cost_s: 13.67, stable: true, gain_margin_db: 14.64, phase_margin_deg: 88.5, damping: 0.1865, damping_required: 0.1802, overshoot_percent: 0, settling_s: .inf}
+        - {point: "approach", cost_s: 12.08, stable: true, gain_margin_db: 12.82, phase_margin_deg: 87.25, damping: 0.1803, damping_required: 0.1806, overshoot_percent: 0, settling_s: .inf}
   beta_pedal:
-    kp: -7.163
-    ki: -0.1791
-    kd: 0
+    kp: -11.4472
+    ki: -7.39063
+    kd: -4.78671
     error_unit: rad
-    source: "thesis Table 5, sideslip -> pedal: Kp 2, Ki 0.05, Kd 0"
-    notes: "sign changed; mean rudder travel 0.2792 rad per unit (0.2792, 0.2792)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 10 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 10 s
+      worst_cost: 1.517 s
+      design_optimum: {kp: -11.4591, ki: -8.99866, kd: -4.55797}
+      map:
+        - {point: "climb", cost_s: 1.468, stable: true, gain_margin_db: .inf, phase_margin_deg: 57.55, damping: 0.03608, damping_required: 0.02876, overshoot_percent: 0, settling_s: 1.545}
+        - {point: "cruise", cost_s: 1.517, stable: true, gain_margin_db: .inf, phase_margin_deg: 58.7, damping: 0.07822, damping_required: 0.0625, overshoot_percent: 0, settling_s: 2.08}
+        - {point: "approach", cost_s: 1.517, stable: true, gain_margin_db: .inf, phase_margin_deg: 57.19, damping: 0.07085, damping_required: 0.0565, overshoot_percent: 2.174, settling_s: 1.51}
   gamma_column:
-    kp: -1.548
-    ki: -1.485
-    kd: 0
+    kp: -4.50454
+    ki: -2.6663
+    kd: -1.22752
     error_unit: rad
-    source: "thesis Table 5, flight-path angle -> column: Kp 0.689, Ki 0.661, Kd 0"
-    notes: "sign changed; mean elevator travel 0.4450 rad per unit (0.4886, 0.4013)"
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 20 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 20 s
+      worst_cost: 3.229 s
+      design_optimum: {kp: -4.77052, ki: -2.70313, kd: -1.04906}
+      map:
+        - {point: "climb", cost_s: 2.952, stable: true, gain_margin_db: 6.317, phase_margin_deg: 56.91, damping: 0.1899, damping_required: 0.19, overshoot_percent: 17.26, settling_s: .inf}
+        - {point: "cruise", cost_s: 2.882, stable: true, gain_margin_db: 6.487, phase_margin_deg: 58.78, damping: 0.2004, damping_required: 0.19, overshoot_percent: 18.39, settling_s: .inf}
+        - {point: "approach", cost_s: 3.229, stable: true, gain_margin_db: 6.625, phase_margin_deg: 49.52, damping: 0.2016, damping_required: 0.19, overshoot_percent: 19.66, settling_s: .inf}
   phi_pedal:
     kp: 1.318
     ki: 0.1848
     kd: 0.2217
     error_unit: rad
     source: "thesis Table 5, bank -> pedal: Kp -0.368, Ki -0.0516, Kd -0.0619"
-    notes: "sign changed; mean rudder travel 0.2792 rad per unit (0.2792, 0.2792)"
+    notes: "sign changed; mean rudder travel 0.2792 rad per unit (0.2792, 0.2792).  Kept from gains-thesis.yaml: aqtg tune's phi_pedal for the C172P (kp 0.263, ki 0.0232, kd 0.0028, horizon 20 s) keeps the Dutch roll damped but overshoots a 5 deg bank disturbance by 30 % at 73 KIAS and is 0.85 deg off at 45 s, where tests/unit/test_closedloop.c asks 0.5 deg and this set holds 0.27 deg (on the linear model this set leaves the Dutch roll at a damping of 0.02-0.03 and is unstable at the approach point).  No case of the shipped plans flies this loop on the C172P."
