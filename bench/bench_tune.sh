@@ -1,6 +1,7 @@
 #!/bin/sh
 # aqtg tune: all six loops with their maps (climb, cruise, approach) for each
-# shipped aircraft, and at the seven speed points of the thesis's Table 4;
+# shipped aircraft, at five speed points of the thesis's Table 4 (80 to 140 kt),
+# and with a schedule over them;
 # the issue's target is under 10 s for one aircraft.  Prints, does not judge.
 : "${top_srcdir:=$(cd "$(dirname "$0")/.." && pwd)}"
 : "${AQTG:=$top_srcdir/aqtg}"
@@ -17,3 +18,8 @@ t0=$(now)
 rc=$?
 t1=$(now)
 echo "tune pa34, 6 loops, 3 configurations x 5 speeds: $(echo "$t1 - $t0" | bc) s (exit $rc)"
+t0=$(now)
+"$AQTG" -q tune "$top_srcdir/aircraft/c172p" --speeds 80,90,100,120,140 --schedule >/dev/null 2>&1
+rc=$?
+t1=$(now)
+echo "tune c172p, 6 loops, 3 configurations x 5 speeds, --schedule: $(echo "$t1 - $t0" | bc) s (exit $rc)"

@@ -27,10 +27,12 @@ int aqtg_cmd_compare(int argc, char **argv);
 int aqtg_cmd_report(int argc, char **argv);
 
 /* The report of the results file into dir (NULL: beside it, RESULTS without
- * .h5 then -report), with the appendix of the gains' identification from
- * the responses file tuning (NULL: none), compiled to PDF if pdf; prints what it did and returns
+ * .h5 then -report), with the appendices of o (NULL: none, report.h),
+ * compiled to PDF if pdf; prints what it did and returns
  * the exit status (cmd_report.c, for aqtg report and aqtg run --report). */
-int aqtg_report_files(const char *results, const char *tuning, const char *dir, int pdf);
+struct aqtg_report_opts;
+int aqtg_report_files(const char *results, const struct aqtg_report_opts *o, const char *dir,
+		      int pdf);
 int aqtg_cmd_tune(int argc, char **argv);
 
 #endif

@@ -16,7 +16,8 @@
 
 static void usage(FILE *f)
 {
-	fprintf(f, "usage: aqtg report RESULTS.h5 [-o DIR] [--pdf] [--tuning RESPONSES.h5]\n\n"
+	fprintf(f, "usage: aqtg report RESULTS.h5 [-o DIR] [--pdf] [--tuning RESPONSES.h5]\n"
+		   "                   [--trim-map MAP.h5 ...]\n\n"
 		   "Write the qualification report of a run (the results file of aqtg run,\n"
 		   "aqtg-results(5)) as a LaTeX document laid out as a QTG: a cover with the\n"
 		   "input files and their SHA-256, a summary of the verdicts, one section per\n"
@@ -32,6 +33,8 @@ static void usage(FILE *f)
 		   "                     same aircraft): per loop its gains, a table of the\n"
 		   "                     design and map points and their step and impulse\n"
 		   "                     responses\n"
+		   "  -m, --trim-map F.h5  add an appendix of the trim map of aqtg trim --sweep\n"
+		   "                     -o F.h5 (the same aircraft); repeatable, up to 8\n"
 		   "  -q, --quiet        print errors only\n"
 		   "  -h, --help         show this help\n\n"
 		   "Exit status: 0 written (whatever the verdicts), 2 bad usage or a missing or\n"
@@ -79,7 +82,7 @@ static void default_dir(const char *results, char *out, size_t size)
 
 /* The report of results into dir (NULL: the default folder), compiled if
  * pdf; prints what it did and returns the exit status. */
-int aqtg_report_files(const char *results, const char *tuning, const char *dir, int pdf)
+int aqtg_report_files(const char *results, const aqtg_report_opts *o, const char *dir, int pdf)
 {
 	char dirbuf[4096];
 	aqtg_report *r = NULL;
@@ -98,7 +101,7 @@ int aqtg_report_files(const char *results, const char *tuning, const char *dir, 
 		fprintf(stderr, "aqtg report: cannot create the folder %s: %s\n", dir, strerror(errno));
 		return AQTG_EXIT_INTERNAL;
 	}
-	if ((rc = aqtg_report_write_tuned(results, tuning, dir, &r, &e)) < 0) {
+	if ((rc = aqtg_report_write_opts(results, o, dir, &r, &e)) < 0) {
 		fprintf(stderr, "aqtg report: %s\n", e.msg);
 		/* A bad results file leaves no empty folder behind (rmdir
 		 * removes only an empty one). */
@@ -136,12 +139,14 @@ int aqtg_cmd_report(int argc, char **argv)
 		{ "pdf", no_argument, NULL, 'P' },
 		{ "quiet", no_argument, NULL, 'q' },
 		{ "tuning", required_argument, NULL, 't' },
+		{ "trim-map", required_argument, NULL, 'm' },
 		{ NULL, 0, NULL, 0 }
 	};
-	const char *dir = NULL, *tuning = NULL;
+	const char *dir = NULL, *maps[AQTG_REPORT_MAX_MAPS];
+	aqtg_report_opts o = { NULL, maps, 0 };
 	int pdf = 0, c;
 
-	while ((c = getopt_long(argc, argv, "ho:qt:", opts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, "ho:qt:m:", opts, NULL)) != -1) {
 		switch (c) {
 		case 'h':
 			usage(stdout);
@@ -156,7 +161,15 @@ int aqtg_cmd_report(int argc, char **argv)
 			aqtg_verbosity = 0;
 			break;
 		case 't':
-			tuning = optarg;
+			o.tuning = optarg;
+			break;
+		case 'm':
+			if (o.nmaps >= AQTG_REPORT_MAX_MAPS) {
+				fprintf(stderr, "aqtg report: at most %d --trim-map files\n",
+					AQTG_REPORT_MAX_MAPS);
+				return AQTG_EXIT_USAGE;
+			}
+			maps[o.nmaps++] = optarg;
 			break;
 		default:
 			usage(stderr);
@@ -168,5 +181,5 @@ int aqtg_cmd_report(int argc, char **argv)
 		usage(stderr);
 		return AQTG_EXIT_USAGE;
 	}
-	return aqtg_report_files(argv[optind], tuning, dir, pdf);
+	return aqtg_report_files(argv[optind], &o, dir, pdf);
 }

@@ -25,7 +25,7 @@
 /* ---- Numbers in the units a pilot reads -------------------------------- */
 
 /* The scale from SI and the unit shown, for a value of unit called name. */
-static double pilot_unit(const char *unit, const char *name, const char **shown)
+double aqtg_report_pilot_unit(const char *unit, const char *name, const char **shown)
 {
 	static const struct { const char *si, *shown; double scale; } conv[] = {
 		{ "rad", "°", DEG }, { "rad/s", "°/s", DEG }, { "m", "ft", FT },
@@ -259,7 +259,7 @@ static char *key_numbers(const report_case *c)
 	s[0] = '\0';
 	for (size_t k = 0; k < c->nm; k++) {
 		const char *unit;
-		double scale = pilot_unit(c->m[k].unit, c->m[k].name, &unit);
+		double scale = aqtg_report_pilot_unit(c->m[k].unit, c->m[k].name, &unit);
 		char v[96];
 
 		if (isnan(c->m[k].value))
@@ -481,7 +481,7 @@ static void case_metrics(aqtg_report *r, const report_case *c)
 	for (size_t k = 0; k < c->nm; k++) {
 		const aqtg_h5_metric *m = &c->m[k];
 		const char *unit;
-		double scale = pilot_unit(m->unit, m->name, &unit);
+		double scale = aqtg_report_pilot_unit(m->unit, m->name, &unit);
 
 		with_unit(buf[k][0], sizeof buf[k][0], m->value * scale, unit);
 		interval(buf[k][1], sizeof buf[k][1], k < c->nlo ? c->lo[k] : NAN,
@@ -616,7 +616,7 @@ static int read_signal(aqtg_h5r *h, const report_case *c, const char *name, size
 		aqtg_h5_series_release(&ser);
 		return rc;
 	}
-	*scale = percent ? 100 : pilot_unit(ser.units ? ser.units : "", name, &shown);
+	*scale = percent ? 100 : aqtg_report_pilot_unit(ser.units ? ser.units : "", name, &shown);
 	snprintf(unit, 24, "%s", shown);
 	for (size_t i = 0; i < n; i++)
 		ser.v[i] *= *scale;
@@ -1030,12 +1030,23 @@ static void appendix(aqtg_report *r)
 	files_table(r, NULL);
 }
 
-static int tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e)
+/* The appendices from other files, lettered on from D. */
+static int other_appendices(aqtg_report *r, const char *dir, aqtg_err *e)
 {
-	if (!r->tuning.nl)
-		return 0;
-	heading(r->t, "Appendix E: the identification of the gains");
-	return aqtg_report_tuning_appendix(r, dir, e);
+	char letter = 'E', title[80];
+	int rc;
+
+	if (r->tuning.nl) {
+		snprintf(title, sizeof title, "Appendix %c: the identification of the gains", letter++);
+		heading(r->t, title);
+		TRY(aqtg_report_tuning_appendix(r, dir, e));
+	}
+	if (r->nmaps) {
+		snprintf(title, sizeof title, "Appendix %c: trim maps", letter++);
+		heading(r->t, title);
+		TRY(aqtg_report_map_appendix(r, dir, e));
+	}
+	return 0;
 }
 
 /* ---- The report --------------------------------------------------------- */
@@ -1069,7 +1080,7 @@ static int document(aqtg_report *r, aqtg_h5r *h, const char *dir, aqtg_err *e)
 	for (size_t i = 0; i < r->nc; i++)
 		TRY(case_page(r, h, &r->c[i], dir, e));
 	appendix(r);
-	TRY(tuning_appendix(r, dir, e));
+	TRY(other_appendices(r, dir, e));
 	aqtg_tex_end_document(r->t);
 	if (r->oom)
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
@@ -1080,11 +1091,11 @@ static int document(aqtg_report *r, aqtg_h5r *h, const char *dir, aqtg_err *e)
 
 int aqtg_report_write(const char *path, const char *dir, aqtg_report **out, aqtg_err *e)
 {
-	return aqtg_report_write_tuned(path, NULL, dir, out, e);
+	return aqtg_report_write_opts(path, NULL, dir, out, e);
 }
 
-int aqtg_report_write_tuned(const char *path, const char *tuning, const char *dir,
-			    aqtg_report **out, aqtg_err *e)
+int aqtg_report_write_opts(const char *path, const aqtg_report_opts *o, const char *dir,
+			   aqtg_report **out, aqtg_err *e)
 {
 	aqtg_report *r = aqtg_calloc(1, sizeof *r);
 	aqtg_h5r *h = NULL;
@@ -1104,8 +1115,19 @@ int aqtg_report_write_tuned(const char *path, const char *tuning, const char *di
 		}
 		goto fail;
 	}
-	if (tuning && (rc = aqtg_report_tuning_read(tuning, r->aircraft, &r->tuning, e)) < 0)
+	if (o && o->tuning &&
+	    (rc = aqtg_report_tuning_read(o->tuning, r->aircraft, &r->tuning, e)) < 0)
 		goto fail;
+	if (o && o->nmaps > AQTG_REPORT_MAX_MAPS) {
+		rc = aqtg_error(e, AQTG_EINPUT, "at most %d trim maps, found %zu",
+				AQTG_REPORT_MAX_MAPS, o->nmaps);
+		goto fail;
+	}
+	for (size_t i = 0; o && i < o->nmaps; i++, r->nmaps++)
+		if ((rc = aqtg_report_map_read(o->maps[i], r->aircraft, &r->maps[i], e)) < 0) {
+			r->nmaps++;
+			goto fail;
+		}
 	tex_name(r);
 	if ((rc = document(r, h, dir, e)) < 0)
 		goto fail;
@@ -1135,6 +1157,8 @@ void aqtg_report_destroy(aqtg_report *r)
 	aqtg_h5_names_release(&r->files);
 	aqtg_h5_names_release(&r->sha);
 	aqtg_report_tuning_release(&r->tuning);
+	for (size_t i = 0; i < r->nmaps; i++)
+		aqtg_report_map_release(&r->maps[i]);
 	aqtg_tex_destroy(r->t);
 	aqtg_free(r);
 }

@@ -32,12 +32,23 @@ typedef struct aqtg_report aqtg_report;
  * not a results file (the message names the file and the object);
  * AQTG_EIO if a file of the report cannot be written; AQTG_ENOMEM. */
 int aqtg_report_write(const char *path, const char *dir, aqtg_report **out, aqtg_err *e);
-/* The same with an appendix of the gains' identification from tuning, a
- * responses file of aqtg tune --responses for the same aircraft (NULL:
- * none); a tuning file that is not one, or is of another aircraft, is
- * AQTG_EINPUT, naming it. */
-int aqtg_report_write_tuned(const char *path, const char *tuning, const char *dir,
-			    aqtg_report **out, aqtg_err *e);
+/* What the report adds from other files: an appendix of the gains'
+ * identification from tuning, a responses file of aqtg tune --responses
+ * (NULL: none), and one of trim maps from the nmaps files of
+ * aqtg trim --sweep -o MAP.h5 (at most AQTG_REPORT_MAX_MAPS), each for the
+ * results' aircraft. */
+#define AQTG_REPORT_MAX_MAPS 8
+typedef struct aqtg_report_opts {
+	const char *tuning;
+	const char *const *maps;
+	size_t nmaps;
+} aqtg_report_opts;
+
+/* aqtg_report_write with those appendices (o NULL: none); a file that is
+ * not what it should be, or is of another aircraft, is AQTG_EINPUT naming
+ * it, and nothing is written. */
+int aqtg_report_write_opts(const char *path, const aqtg_report_opts *o, const char *dir,
+			   aqtg_report **out, aqtg_err *e);
 
 /* NULL is accepted. */
 void aqtg_report_destroy(aqtg_report *r);

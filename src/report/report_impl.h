@@ -79,6 +79,17 @@ typedef struct report_tuning {
 	size_t nl;
 } report_tuning;
 
+/* A trim map (aqtg trim --sweep -o MAP.h5): the swept key and its values,
+ * whether each point trimmed, and the trimmed quantities (SI, NaN where a
+ * point did not trim) with their names, units and long names. */
+typedef struct report_map {
+	char *path, *aircraft, *condition, *key;
+	aqtg_h5_series value, converged;
+	aqtg_h5_series *q;
+	char **qname;
+	size_t nq;
+} report_map;
+
 struct aqtg_report {
 	char *version, *created, *plan, *plan_name, *plan_title, *regulation, *aircraft;
 	aqtg_h5_names files, sha;
@@ -91,6 +102,8 @@ struct aqtg_report {
 	aqtg_tex *t;
 	int oom;                        /* a table could not be made */
 	report_tuning tuning;           /* nl = 0: no tuning appendix */
+	report_map maps[AQTG_REPORT_MAX_MAPS];
+	size_t nmaps;
 };
 
 /* Reads the root attributes and every case of the results file into r
@@ -107,6 +120,17 @@ int aqtg_report_tuning_read(const char *path, const char *aircraft, report_tunin
 void aqtg_report_tuning_release(report_tuning *t);
 /* The appendix of r->tuning, its figures' data files into dir. */
 int aqtg_report_tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e);
+
+/* Reads the trim map at path into *m (zeroed first), refusing one of
+ * another aircraft: AQTG_EINPUT naming the file.  Release accepts a
+ * partial read. */
+int aqtg_report_map_read(const char *path, const char *aircraft, report_map *m, aqtg_err *e);
+void aqtg_report_map_release(report_map *m);
+/* The appendix of r->maps, their figures' data into dir. */
+int aqtg_report_map_appendix(aqtg_report *r, const char *dir, aqtg_err *e);
+/* The factor and unit a pilot reads a quantity of SI unit in (kt, ft,
+ * ft/min for a vertical speed, deg). */
+double aqtg_report_pilot_unit(const char *unit, const char *name, const char **shown);
 
 /* 1 if path names an object of the file, 0 if not or on error. */
 int aqtg_report_exists(aqtg_h5r *h, const char *path);

@@ -1,4 +1,5 @@
 #!/bin/sh
+# The report's appendices from other files.
 # aqtg report --tuning: the appendix of the gains' identification from the
 # responses file of aqtg tune: the design point's figures are those aqtg
 # tune printed, an infinite gain margin reads "none", the step response
@@ -6,6 +7,9 @@
 # steady error) and starts at 0; a responses file of another aircraft, a
 # file that is not one and a missing one are refused (exit 2) and leave no
 # report behind.
+# aqtg report --trim-map: the appendix of a trim map of aqtg trim --sweep,
+# lettered after the tuning's; its 100 kt row is what a trim of its own at
+# 100 kt gives; another aircraft's map is refused.
 . "$top_srcdir/tests/lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -58,4 +62,31 @@ case "$out" in *"not a responses file of aqtg tune"*) ok "  the message says wha
 	*) not_ok "  message: $out" ;; esac
 run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/none.h5" -o "$tmp/e"
 check "a missing --tuning file: exit 2 ($rc)" [ "$rc" -eq 2 ]
+
+# Trim maps.
+run_aqtg trim "$top_srcdir/aircraft/pa34" cruise --sweep ias=80:140:20 -o "$tmp/map.h5"
+check "a trim map of the PA-34's cruise over 80-140 kt" [ "$rc" -eq 0 ]
+run_aqtg report "$tmp/run/small.h5" --tuning "$tmp/r.h5" --trim-map "$tmp/map.h5" -o "$tmp/m"
+check "report --tuning --trim-map: exit 0 ($rc)" [ "$rc" -eq 0 ]
+tex=$tmp/m/small.tex
+check "  the tuning appendix E, the trim maps F" eval \
+	'grep -q "section\*{Appendix E: the identification of the gains}" "$tex" &&
+	 grep -q "section\*{Appendix F: trim maps}" "$tex"'
+el=$("$AQTG" trim "$top_srcdir/aircraft/pa34" cruise --set ias=100kt --json |
+	tr ',' '\n' | awk -F: '/"elevator"/ { printf "%.2f", $2 * 45 / atan2(1, 1); exit }')
+check "  the 100 kt row: trimmed, its elevator the $el deg of a trim at 100 kt" \
+	grep -q "^100 & yes & [-0-9.]* & [-0-9.]* & $el & " "$tex"
+check "  the map's figure" grep -q "map01" "$tex"
+run_aqtg report "$tmp/run/small.h5" --trim-map "$tmp/map.h5" -o "$tmp/m2"
+check "  without --tuning the trim maps are appendix E" \
+	grep -q "section\*{Appendix E: trim maps}" "$tmp/m2/small.tex"
+run_aqtg trim "$top_srcdir/aircraft/c172p" cruise --sweep ias=80:100:20 -o "$tmp/cmap.h5"
+run_aqtg report "$tmp/run/small.h5" --trim-map "$tmp/cmap.h5" -o "$tmp/m3"
+check "another aircraft's trim map: exit 2 ($rc)" [ "$rc" -eq 2 ]
+case "$out" in *"a trim map of aircraft 'c172p', the results are of 'pa34'"*)
+	ok "  the message names both" ;; *) not_ok "  message: $out" ;; esac
+run_aqtg report "$tmp/run/small.h5" --trim-map "$tmp/r.h5" -o "$tmp/m4"
+check "a responses file as --trim-map: exit 2 ($rc)" [ "$rc" -eq 2 ]
+case "$out" in *"not a trim map of aqtg trim --sweep"*) ok "  the message says so" ;;
+	*) not_ok "  message: $out" ;; esac
 done_testing
