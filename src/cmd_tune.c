@@ -410,23 +410,12 @@ static const char *pilot_input(const tune *t, const tloop *l)
  * speed's set; linear between speeds, held beyond the ends). */
 static const double *gains_at(const tune *t, const tloop *l, const point *pt, double buf[3])
 {
-	double v;
-	int j = 1, n = t->nspeeds;
-
 	if (!l->scheduled)
 		return l->g;
 	if (pt->speed >= 0)
 		return l->sg[pt->speed];
-	v = pt->ias / KT;
-	if (!(v > t->speeds[0]))
-		return l->sg[0];
-	if (v >= t->speeds[n - 1])
-		return l->sg[n - 1];
-	while (v > t->speeds[j])
-		j++;
-	for (int c = 0; c < 3; c++)
-		buf[c] = l->sg[j - 1][c] + (v - t->speeds[j - 1]) / (t->speeds[j] - t->speeds[j - 1]) *
-			 (l->sg[j][c] - l->sg[j - 1][c]);
+	aqtg_schedule_at(t->speeds, (const double (*)[3])l->sg, (size_t)t->nspeeds, pt->ias / KT,
+			 buf);
 	return buf;
 }
 

@@ -560,32 +560,33 @@ void aqtg_gains_info(const aqtg_gains *g, size_t i, aqtg_gain_info *out)
 				 d->command_unit.text, d->filter_time, d->source, d->nsched };
 }
 
-void aqtg_gain_def_at(const aqtg_gain_def *d, double ias, double k[3])
+void aqtg_schedule_at(const double *x, const double (*k)[3], size_t n, double v, double out[3])
 {
 	size_t j = 1;
 
-	if (!d->nsched) {
-		k[0] = d->kp;
-		k[1] = d->ki;
-		k[2] = d->kd;
+	if (!(v > x[0])) {   /* below the first point, or NaN */
+		memcpy(out, k[0], sizeof k[0]);
 		return;
 	}
-	if (!(ias > d->sched_ias[0])) {   /* below the first point, or NaN */
-		memcpy(k, d->sched_k[0], sizeof d->sched_k[0]);
+	if (v >= x[n - 1]) {
+		memcpy(out, k[n - 1], sizeof k[0]);
 		return;
 	}
-	if (ias >= d->sched_ias[d->nsched - 1]) {
-		memcpy(k, d->sched_k[d->nsched - 1], sizeof d->sched_k[0]);
-		return;
-	}
-	while (ias > d->sched_ias[j])
+	while (v > x[j])
 		j++;
-	{
-		double f = (ias - d->sched_ias[j - 1]) / (d->sched_ias[j] - d->sched_ias[j - 1]);
+	for (int c = 0; c < 3; c++)
+		out[c] = k[j - 1][c] + (v - x[j - 1]) / (x[j] - x[j - 1]) * (k[j][c] - k[j - 1][c]);
+}
 
-		for (int c = 0; c < 3; c++)
-			k[c] = d->sched_k[j - 1][c] + f * (d->sched_k[j][c] - d->sched_k[j - 1][c]);
+void aqtg_gain_def_at(const aqtg_gain_def *d, double ias, double k[3])
+{
+	if (d->nsched) {
+		aqtg_schedule_at(d->sched_ias, (const double (*)[3])d->sched_k, d->nsched, ias, k);
+		return;
 	}
+	k[0] = d->kp;
+	k[1] = d->ki;
+	k[2] = d->kd;
 }
 
 void aqtg_gains_info_at(const aqtg_gains *g, size_t i, double ias, aqtg_gain_info *out)

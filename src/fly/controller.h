@@ -100,6 +100,10 @@ void aqtg_gains_info(const aqtg_gains *g, size_t i, aqtg_gain_info *out);
  * interpolated linearly between the two points about ias, held at the
  * ends (a case flies the gains of its trim speed throughout). */
 void aqtg_gains_info_at(const aqtg_gains *g, size_t i, double ias, aqtg_gain_info *out);
+/* The interpolation of a schedule: out is k at v, linear between the two of
+ * the n >= 1 increasing points x about it, k[0] or k[n - 1] beyond them
+ * (k[0] for NaN). */
+void aqtg_schedule_at(const double *x, const double (*k)[3], size_t n, double v, double out[3]);
 
 /* ---- the PID law ---- */
 
