@@ -183,7 +183,7 @@ cases:
     title: Stall warning, climb
     reference: "Part 60 App. B, Table B2A, 2.c.(8)"
     objective: airspeed and bank at the stall warning, decelerating at 1 kt/s in wings-level 1 g flight at idle
-    procedure: "from the climb trim (second-segment climb configuration) the throttles go to idle; from 2 s the airspeed loop slows the aircraft at 1 kt/s until the stall warning; wings and heading held by the wheel, sideslip by the pedals.  The PA-34 data define no stall warning (aircraft/pa34/README.md), so the case also ends at 55 KIAS, below the 62 KIAS of V_S1 (THESIS-TABLES.md, Table 4)"
+    procedure: "from the climb trim (second-segment climb configuration) the throttles go to idle; from 2 s the airspeed loop slows the aircraft at 1 kt/s until the stall warning; wings and heading held by the wheel, sideslip by the pedals.  The PA-34 data define no stall warning (aircraft/pa34/README.md), so the case also ends at 55 KIAS, below the 62 KIAS of V_S1 (THESIS-TABLES.md, Table 4), or when the elevator reaches its full-up stop (28 deg, aircraft/pa34/aircraft.yaml), where the airspeed loop can slow the aircraft no further: the stall, past which the model flies a deep stall at 30 deg of angle of attack that no test asks for"
     condition: climb
     duration: 90 s
     loops: [ias_column, phi_wheel, psi_phi, beta_pedal]
@@ -193,6 +193,7 @@ cases:
     events:
       - {name: warning, when: stall_warning, do: end}
       - {name: below_vs1, when: "ias <= 55 kt", do: end}
+      - {name: elevator_stop, when: "elevator <= -27.9 deg", do: end}
     plot: [ias, alpha, phi, stall_warning]
     evaluate:
       - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt], source: "QTG.md 2c(8) stall warning, Level 5 generic: landing config 40-60 kt (single-engine table; check B2C), applied here to the climb case"}
@@ -203,7 +204,7 @@ cases:
     title: Stall warning, approach
     reference: "Part 60 App. B, Table B2A, 2.c.(8)"
     objective: airspeed and bank at the stall warning, decelerating at 1 kt/s in wings-level 1 g flight at idle
-    procedure: "as for the climb, from the approach trim; ends at the stall warning, or at 55 KIAS (no stall warning in the data)"
+    procedure: "as for the climb, from the approach trim; ends at the stall warning, or at 55 KIAS, or at the elevator's full-up stop (no stall warning in the data)"
     condition: approach
     duration: 90 s
     loops: [ias_column, phi_wheel, psi_phi, beta_pedal]
@@ -213,6 +214,7 @@ cases:
     events:
       - {name: warning, when: stall_warning, do: end}
       - {name: below_vs1, when: "ias <= 55 kt", do: end}
+      - {name: elevator_stop, when: "elevator <= -27.9 deg", do: end}
     plot: [ias, alpha, phi, stall_warning]
     evaluate:
       - {name: IAS at the warning, extract: at_event, event: warning, of: ias, range: [40 kt, 60 kt], source: "QTG.md 2c(8) stall warning, Level 5 generic: landing config 40-60 kt (single-engine table; check B2C), applied here to the approach case"}

@@ -171,7 +171,7 @@ cases:
     title: Stall warning, climb configuration
     reference: "Part 60 App. B, Table B2A, 2.c.(8); VRDR 3.2.1 (test 1b1)"
     objective: airspeed and bank at the stall warning, decelerating at about 1 kt/s, idle power
-    procedure: "from the climb trim, throttle to idle, the airspeed loop decelerating at 1 kt/s until the warning (VRDR 3.2.1: 50 kt, wings level, flaps 0); the c172p data define no stall warning (aircraft/c172p/README.md), so the case ends at 45 KIAS"
+    procedure: "from the climb trim, throttle to idle, the airspeed loop decelerating at 1 kt/s until the warning (VRDR 3.2.1: 50 kt, wings level, flaps 0); the c172p data define no stall warning (aircraft/c172p/README.md), so the case ends at 45 KIAS, or when the elevator reaches its full-up stop (28 deg, aircraft/c172p/aircraft.yaml), where the airspeed loop can slow the aircraft no further: the stall"
     condition: climb
     duration: 90 s
     loops: [ias_column, phi_wheel, psi_phi]
@@ -181,6 +181,7 @@ cases:
     events:
       - {name: warning, when: stall_warning, do: end}
       - {name: floor, when: "ias <= 45 kt", do: end}
+      - {name: elevator_stop, when: "elevator <= -27.9 deg", do: end}
     evaluate:
       - {name: IAS at the warning, extract: at_event, event: warning, of: ias, reference: 50 kt, abs: 3 kt, source: "VRDR 3.2.1: 50 kt"}
       - {name: bank at the warning, extract: at_event, event: warning, of: phi, reference: 0 deg, abs: 2 deg, source: "VRDR 3.2.1: 0 deg"}
