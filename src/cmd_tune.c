@@ -227,7 +227,7 @@ static int find_loop(const tune *t, const char *name)
 static double default_horizon(const aqtg_loop_info *li)
 {
 	static const struct { const char *m, *c; double h; } tab[] = {
-		{ "phi", "pedal", 20 }, { "phi", NULL, 10 }, { "beta", NULL, 10 },
+		{ "phi", "pedal", 60 }, { "phi", NULL, 10 }, { "beta", NULL, 10 },
 		{ "theta", NULL, 10 }, { "gamma", NULL, 20 }, { "ias", NULL, 30 },
 		{ "cas", NULL, 30 }, { "tas", NULL, 30 }, { "psi", NULL, 30 }, { "h", NULL, 40 },
 	};
@@ -357,6 +357,7 @@ static int setup_loops(tune *t, const char *const *sel, int nsel, aqtg_err *e)
 		l->o.horizon = default_horizon(&l->info);
 		l->o.use_ki = l->info.structure == AQTG_PID_FULL || l->info.structure == AQTG_PID_PI;
 		l->o.use_kd = l->info.structure == AQTG_PID_FULL || l->info.structure == AQTG_PID_PD;
+		l->o.regulate = l->info.regulate;
 		l->o.tf = l->info.filter_time > 0 ? l->info.filter_time : AQTG_PID_DEFAULT_FILTER;
 		l->o.derivative_on = l->info.derivative_on;
 		if (l->inner >= 0)
@@ -515,7 +516,7 @@ static int evaluate(const tloop *l, const aqtg_tune_plant *p, const double g[3],
 	aqtg_pid pid;
 
 	aqtg_tune_pid(g, &l->o, &pid);
-	return aqtg_tune_evaluate_effort(p, &pid, l->o.horizon, ev, e);
+	return aqtg_tune_evaluate_opts(p, &pid, &l->o, ev, e);
 }
 
 static int ev_good(const tloop *l, const aqtg_tune_eval *ev);

@@ -62,3 +62,5 @@ loops:
     reference: trim
     limits: [-1, 1]
     anti_windup: back_calculation
+    tune_for: regulation
+    notes: "tune_for regulation: the loop holds the wings level against what the phugoid does to them and is never stepped, so aqtg tune scores its response to a kick of the pedal with the reference held, not a step of its reference"

@@ -1,6 +1,5 @@
 # Autopilot gains of c172p identified by aqtg tune (format: aqtg-controllers(5)).
-# Written by: aqtg tune --loop ias_column --loop psi_phi --loop beta_pedal --loop gamma_column -o aircraft/c172p/gains.yaml aircraft/c172p
-# (those four loops and phi_wheel under them), then phi_pedal copied from gains-thesis.yaml: see its notes.
+# Written by: aqtg tune -o aircraft/c172p/gains.yaml aircraft/c172p
 kind: gains
 aircraft: c172p
 source: "aqtg tune 0.1.0, 2026-12-12: the thesis's cost J = int |y_step - 1| dt + int |y_impulse| dt on the linearised aircraft, NLopt DIRECT-L then BOBYQA, gain margin >= 6 dB, phase margin >= 45 deg, damping of the modes the loop moves >= 0.19 (or 80 % of the aircraft's own, if less), minimising the worst point of the map"
@@ -87,9 +86,18 @@ loops:
         - {point: "cruise", cost_s: 2.882, stable: true, gain_margin_db: 6.487, phase_margin_deg: 58.78, damping: 0.2004, damping_required: 0.19, overshoot_percent: 18.39, settling_s: .inf}
         - {point: "approach", cost_s: 3.229, stable: true, gain_margin_db: 6.625, phase_margin_deg: 49.52, damping: 0.2016, damping_required: 0.19, overshoot_percent: 19.66, settling_s: .inf}
   phi_pedal:
-    kp: 1.318
-    ki: 0.1848
-    kd: 0.2217
+    kp: 0.259408
+    ki: 0.000828959
+    kd: 0.000937151
     error_unit: rad
-    source: "thesis Table 5, bank -> pedal: Kp -0.368, Ki -0.0516, Kd -0.0619"
-    notes: "sign changed; mean rudder travel 0.2792 rad per unit (0.2792, 0.2792).  Kept from gains-thesis.yaml: aqtg tune's phi_pedal for the C172P (kp 0.263, ki 0.0232, kd 0.0028, horizon 20 s) keeps the Dutch roll damped but overshoots a 5 deg bank disturbance by 30 % at 73 KIAS and is 0.85 deg off at 45 s, where tests/unit/test_closedloop.c asks 0.5 deg and this set holds 0.27 deg (on the linear model this set leaves the Dutch roll at a damping of 0.02-0.03 and is unstable at the approach point).  No case of the shipped plans flies this loop on the C172P."
+    derivative_filter: 0.1 s
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 60 s), gains for the worst map point"
+    tuning:
+      design: "cruise"
+      horizon: 60 s
+      worst_cost: 6.506 s
+      design_optimum: {kp: 0.326281, ki: 0.000661328, kd: 0.00472941}
+      map:
+        - {point: "climb", cost_s: 6.506, stable: true, gain_margin_db: 16.14, phase_margin_deg: 81.32, damping: 0.03777, damping_required: 0.0303, overshoot_percent: 1.766, settling_s: 31.41}
+        - {point: "cruise", cost_s: 5.794, stable: true, gain_margin_db: 15.65, phase_margin_deg: 91.75, damping: 0.1472, damping_required: 0.1396, overshoot_percent: 1.414, settling_s: 29.16}
+        - {point: "approach", cost_s: 6.05, stable: true, gain_margin_db: 13.69, phase_margin_deg: 91.27, damping: 0.1203, damping_required: 0.1203, overshoot_percent: 1.401, settling_s: 31.59}

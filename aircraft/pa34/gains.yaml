@@ -86,18 +86,18 @@ loops:
         - {point: "cruise", cost_s: 2.744, stable: true, gain_margin_db: 11.05, phase_margin_deg: 84.31, damping: 0.2565, damping_required: 0.19, overshoot_percent: 13.05, settling_s: .inf}
         - {point: "approach", cost_s: 3.002, stable: true, gain_margin_db: 11.65, phase_margin_deg: 66.91, damping: 0.2719, damping_required: 0.19, overshoot_percent: 11.79, settling_s: .inf}
   phi_pedal:
-    kp: 0.251538
-    ki: 0.0265833
-    kd: 0.00615521
+    kp: 0.254705
+    ki: 0.0256606
+    kd: 0.00207137
     error_unit: rad
     derivative_filter: 0.1 s
-    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 20 s), gains for the worst map point"
+    source: "aqtg tune 0.1.0, 2026-12-12, designed at cruise (horizon 60 s), gains for the worst map point"
     tuning:
       design: "cruise"
-      horizon: 20 s
-      worst_cost: 6.705 s
-      design_optimum: {kp: 0.350413, ki: 0.01954, kd: 0}
+      horizon: 60 s
+      worst_cost: 5.683 s
+      design_optimum: {kp: 0.367652, ki: 0.058847, kd: 0}
       map:
-        - {point: "climb", cost_s: 6.69, stable: true, gain_margin_db: 12.01, phase_margin_deg: 61.94, damping: 0.1562, damping_required: 0.1562, overshoot_percent: 19.39, settling_s: .inf}
-        - {point: "cruise", cost_s: 5.937, stable: true, gain_margin_db: 13.8, phase_margin_deg: 69.7, damping: 0.1565, damping_required: 0.1457, overshoot_percent: 11.05, settling_s: .inf}
-        - {point: "approach", cost_s: 6.705, stable: true, gain_margin_db: 13.5, phase_margin_deg: 71.66, damping: 0.1506, damping_required: 0.1422, overshoot_percent: 7.023, settling_s: .inf}
+        - {point: "climb", cost_s: 5.683, stable: true, gain_margin_db: 11.89, phase_margin_deg: 62.94, damping: 0.1562, damping_required: 0.1562, overshoot_percent: 18.33, settling_s: 34.62}
+        - {point: "cruise", cost_s: 4.664, stable: true, gain_margin_db: 13.75, phase_margin_deg: 70.67, damping: 0.1572, damping_required: 0.1457, overshoot_percent: 13.92, settling_s: 34.86}
+        - {point: "approach", cost_s: 5.523, stable: true, gain_margin_db: 13.42, phase_margin_deg: 72.81, damping: 0.1509, damping_required: 0.1422, overshoot_percent: 14.72, settling_s: 40.56}

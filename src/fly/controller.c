@@ -110,6 +110,7 @@ aqtg_quantity aqtg_rate_quantity(aqtg_quantity q)
 static const char *const aw_names[] = { "back_calculation", "conditional", "none", NULL };
 static const char *const deriv_names[] = { "measurement", "error", NULL };
 static const char *const structure_names[] = { "PID", "P", "PI", "PD", NULL };
+static const char *const tune_for_names[] = { "tracking", "regulation", NULL };
 
 static int read_schedule(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 {
@@ -186,7 +187,7 @@ static int read_loop(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 	static const char *const keys[] = {
 		"name", "description", "measure", "command", "reference", "around_trim",
 		"limits", "anti_windup", "tracking_time", "derivative", "derivative_filter",
-		"wrap", "structure", NULL
+		"wrap", "structure", "tune_for", NULL
 	};
 	const aqtg_ynode *v;
 	double zero = 0;
@@ -224,6 +225,8 @@ static int read_loop(const aqtg_ynode *n, aqtg_loop_def *l, aqtg_err *e)
 		TRY(aqtg_y_bool(v, &l->wrap, e));
 	if ((v = aqtg_y_find(n, "structure")))
 		TRY(aqtg_y_enum(v, structure_names, &l->structure, e));
+	if ((v = aqtg_y_find(n, "tune_for")))
+		TRY(aqtg_y_enum(v, tune_for_names, &l->regulate, e));
 	return 0;
 }
 
@@ -380,6 +383,7 @@ void aqtg_controllers_info(const aqtg_controllers *c, size_t i, aqtg_loop_info *
 	out->lower = l->lo.text;
 	out->upper = l->hi.text;
 	out->structure = l->structure;
+	out->regulate = l->regulate;
 }
 
 /* ---- the gains file ---- */

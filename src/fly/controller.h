@@ -66,6 +66,7 @@ typedef struct aqtg_loop_info {
 	double filter_time;       /* s, 0 when the file does not give one */
 	const char *lower, *upper;/* the limits as written ("-25 deg"), NULL when none */
 	int structure;            /* AQTG_PID_* */
+	int regulate;             /* tune_for: regulation (hold against disturbances) */
 } aqtg_loop_info;
 
 /* Fills *out for loop i (the strings belong to c). */

@@ -60,6 +60,7 @@ typedef struct aqtg_loop_def {
 	double filter_time;       /* s, derivative filter time constant; 0: the gains' */
 	int wrap;                 /* the error is an angle, wrapped into (-pi, pi] */
 	int structure;            /* AQTG_PID_*: the terms aqtg tune may use */
+	int regulate;             /* tune_for: 1 regulation, 0 tracking (the default) */
 } aqtg_loop_def;
 
 struct aqtg_controllers {

@@ -614,8 +614,62 @@ static void step_metrics(const double *ys, const double *yi, size_t nt, double h
 	out->overshoot = peak > 1 ? 100 * (peak - 1) : 0;
 }
 
+/* A regulator's figures, from y, the response to a unit impulse of the
+ * loop's command (a kick of the control) with the reference held: its
+ * effective duration int |y| dt / max |y| as the cost (s, the horizon for a
+ * response that does not decay), the largest swing past zero as the
+ * overshoot (% of the peak) and the time to stay within 2 % of the peak. */
+static void regulation_metrics(const double *y, size_t nt, double h, aqtg_tune_eval *out)
+{
+	double peak = 0, sgn, past = 0, area = 0;
+	size_t kp = 0;
+
+	for (size_t k = 0; k < nt; k++)
+		if (fabs(y[k]) > peak) {
+			peak = fabs(y[k]);
+			kp = k;
+		}
+	out->settling = 0;
+	if (!(peak > 0) || !isfinite(peak)) {
+		out->J = out->jstep = isfinite(peak) ? 0 : INFINITY;
+		out->jimp = 0;
+		out->overshoot = 0;
+		return;
+	}
+	sgn = y[kp] > 0 ? 1 : -1;
+	for (size_t k = 0; k < nt; k++) {
+		if (k > 0)
+			area += 0.5 * h * (fabs(y[k]) + fabs(y[k - 1]));
+		if (k > kp)
+			past = fmax(past, -sgn * y[k]);
+		if (fabs(y[k]) > 0.02 * peak)
+			out->settling = k + 1 < nt ? (double)(k + 1) * h : INFINITY;
+	}
+	out->jstep = out->J = area / peak;
+	out->jimp = 0;
+	out->overshoot = 100 * past / peak;
+}
+
+static int regulate(const aqtg_tune_plant *p, const aqtg_pid *pid, double horizon, size_t nt,
+		    double *y, aqtg_tune_eval *out, aqtg_err *e)
+{
+	aqtg_tune_plant cd;
+	double *scratch = aqtg_calloc(2 * nt, sizeof *scratch);
+	int rc;
+
+	memset(&cd, 0, sizeof cd);
+	if (!scratch)
+		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
+	if ((rc = aqtg_tune_close_input(p, pid, p->b, p->c, p->d, &cd, e)) == 0 &&
+	    (rc = simulate2(&cd, NULL, 0, horizon, nt, scratch, y, scratch + nt, e)) == 0)
+		regulation_metrics(y, nt, horizon / (double)(nt - 1), out);
+	aqtg_tune_plant_release(&cd);
+	aqtg_free(scratch);
+	return rc;
+}
+
 static int evaluate(const aqtg_tune_plant *p, const aqtg_pid *pid, double horizon, int effort,
-		    aqtg_tune_eval *out, aqtg_err *e)
+		    int regulator, aqtg_tune_eval *out, aqtg_err *e)
 {
 	size_t nt = AQTG_TUNE_STEPS + 1;
 	double *ys = aqtg_calloc(3 * nt + p->n + 1, sizeof *ys), *c0;
@@ -638,6 +692,8 @@ static int evaluate(const aqtg_tune_plant *p, const aqtg_pid *pid, double horizo
 	    (rc = aqtg_tune_margins(p, pid, out, e)) < 0)
 		goto done;
 	step_metrics(ys, ys + nt, nt, horizon / (double)(nt - 1), out);
+	if (regulator && (rc = regulate(p, pid, horizon, nt, ys + nt, out, e)) < 0)
+		goto done;
 	out->u_peak = NAN;
 	if (effort) {
 		out->u_peak = 0;
@@ -654,13 +710,19 @@ done:
 int aqtg_tune_evaluate(const aqtg_tune_plant *p, const aqtg_pid *pid, double horizon,
 		       aqtg_tune_eval *out, aqtg_err *e)
 {
-	return evaluate(p, pid, horizon, 0, out, e);
+	return evaluate(p, pid, horizon, 0, 0, out, e);
 }
 
 int aqtg_tune_evaluate_effort(const aqtg_tune_plant *p, const aqtg_pid *pid, double horizon,
 			      aqtg_tune_eval *out, aqtg_err *e)
 {
-	return evaluate(p, pid, horizon, 1, out, e);
+	return evaluate(p, pid, horizon, 1, 0, out, e);
+}
+
+int aqtg_tune_evaluate_opts(const aqtg_tune_plant *p, const aqtg_pid *pid,
+			    const aqtg_tune_opts *o, aqtg_tune_eval *out, aqtg_err *e)
+{
+	return evaluate(p, pid, o->horizon, o->u_max > 0, o->regulate, out, e);
 }
 
 void aqtg_tune_opts_default(aqtg_tune_opts *o)
@@ -751,9 +813,7 @@ static double worst_cost(problem *pb, const double g[3])
 	aqtg_tune_pid(g, pb->o, &pid);
 	for (size_t k = 0; k < pb->np; k++) {
 		aqtg_tune_eval ev;
-		int rc = pb->o->u_max > 0 ?
-			 aqtg_tune_evaluate_effort(pb->plants[k], &pid, pb->o->horizon, &ev, pb->e) :
-			 aqtg_tune_evaluate(pb->plants[k], &pid, pb->o->horizon, &ev, pb->e);
+		int rc = aqtg_tune_evaluate_opts(pb->plants[k], &pid, pb->o, &ev, pb->e);
 
 		if (rc < 0) {
 			/* A singular solve at a trial point is a bad design,

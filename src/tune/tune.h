@@ -155,12 +155,22 @@ typedef struct aqtg_tune_opts {
 	int global_evals;    /* DIRECT-L evaluations */
 	int local_evals;     /* BOBYQA evaluations */
 	double w_overshoot;  /* s per % of overshoot, added to J (default 0) */
+	int regulate;        /* 1: tune for holding the reference against a disturbance at
+	                      * the command (aqtg_tune_evaluate_opts), not for a step of it */
 	double u_max;        /* the largest |command| per unit of reference step allowed
 	                      * (the command's limit over a typical reference step: a loop
 	                      * that would saturate is not linear); 0: no constraint */
 } aqtg_tune_opts;
 
 void aqtg_tune_opts_default(aqtg_tune_opts *o);
+
+/* As o asks: with u_peak when o->u_max > 0; for a regulator (o->regulate),
+ * J, jstep, overshoot and settling from the response to an impulse of the
+ * command with the reference held (regulation_metrics in tune.c): J its
+ * effective duration int |y| dt / max |y| (s), overshoot its swing past zero
+ * (% of the peak), jimp 0. */
+int aqtg_tune_evaluate_opts(const aqtg_tune_plant *p, const aqtg_pid *pid,
+			    const aqtg_tune_opts *o, aqtg_tune_eval *out, aqtg_err *e);
 
 /* The penalised cost of an evaluation: J, plus the weighted terms, plus a
  * large penalty for instability and for margins below the minima. */

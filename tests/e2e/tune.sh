@@ -93,22 +93,19 @@ check "  and its 18 gains are those found again, to 0.1 %" eval \
 	            if (d > 1e-3 * a + 1e-9) bad = 1 } END { exit bad }'"'"''
 check "  the heading loop proportional only, as its structure: says" eval \
 	'sed -n "/^  psi_phi:/,/^  [a-z]/p" "$tmp/all.yaml" | grep -q "^    ki: 0$"'
-# The C172P's five tuned loops likewise (its header's command); its sixth,
-# phi_pedal, is the thesis's, and says so.
+# The C172P's shipped gains likewise: all six loops, found again.
 c172=$top_srcdir/aircraft/c172p/gains.yaml
-run_aqtg tune "$top_srcdir/aircraft/c172p" --loop ias_column --loop psi_phi --loop beta_pedal \
-	--loop gamma_column -o "$tmp/c5.yaml"
-check "tune the C172P's five loops: exit 0 ($rc)" [ "$rc" -eq 0 ]
-gains "$tmp/c5.yaml" > "$tmp/new.txt"
-sed '/^  phi_pedal:/,$d' "$c172" > "$tmp/c172-5.yaml"
-gains "$tmp/c172-5.yaml" > "$tmp/old.txt"
-check "  the shipped C172P file's 15 tuned gains are those found again, to 0.1 %" eval \
-	'[ "$(wc -l < "$tmp/old.txt")" -eq 15 ] && paste "$tmp/new.txt" "$tmp/old.txt" |
+run_aqtg tune "$top_srcdir/aircraft/c172p" -o "$tmp/c6.yaml"
+check "tune all six C172P loops: exit 0 ($rc), none short" eval \
+	'[ "$rc" -eq 0 ] && ! echo "$out" | grep -q "margins short"'
+check "  the shipped C172P file says how it was made" \
+	grep -q "^# Written by: aqtg tune .*aircraft/c172p/gains.yaml" "$c172"
+gains "$tmp/c6.yaml" > "$tmp/new.txt"
+gains "$c172" > "$tmp/old.txt"
+check "  and its 18 gains are those found again, to 0.1 %" eval \
+	'[ "$(wc -l < "$tmp/old.txt")" -eq 18 ] && paste "$tmp/new.txt" "$tmp/old.txt" |
 	 awk '"'"'{ d = $1 - $2; if (d < 0) d = -d; a = $2 < 0 ? -$2 : $2;
 	            if (d > 1e-3 * a + 1e-9) bad = 1 } END { exit bad }'"'"''
-check "  its phi_pedal the thesis's, saying why" eval \
-	'sed -n "/^  phi_pedal:/,\$p" "$c172" | grep -q "source: \"thesis Table 5" &&
-	 sed -n "/^  phi_pedal:/,\$p" "$c172" | grep -q "Kept from gains-thesis.yaml"'
 
 # A schedule over speed: the C172P's heading loop over 80-140 kt, where one
 # proportional gain does not hold (a bank turns the heading at g tan(phi)/V,

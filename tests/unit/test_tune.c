@@ -349,6 +349,37 @@ static void test_damping(void)
 	aqtg_tune_plant_release(&p);
 }
 
+/* A regulator's cost: on 1/(s + 1) under P = 3, a unit impulse of the
+ * command (the reference held) gives y = e^(-4 t): its effective duration
+ * int |y| dt / max |y| is 1/4 s, no swing past zero, and it stays within 2 %
+ * of its peak after ln(50)/4 s. */
+static void test_regulation(void)
+{
+	aqtg_tune_plant p;
+	aqtg_tune_eval ev;
+	aqtg_tune_opts o;
+	aqtg_pid pid;
+
+	aqtg_tune_opts_default(&o);
+	o.horizon = 20;
+	o.regulate = 1;
+	aqtg_tune_plant_init(&p, 1, &e);
+	p.A[0] = -1;
+	p.b[0] = 1;
+	p.c[0] = 1;
+	aqtg_tune_plant_prepare(&p, &e);
+	pid_of(&pid, 3, 0, 0);
+	tap_ok(aqtg_tune_evaluate_opts(&p, &pid, &o, &ev, &e) == 0 && ev.stable,
+	       "a regulator on 1/(s+1) under P = 3");
+	/* trapezoid rule at h = 0.01 s on e^(-4t): relative error (4h)^2/12 */
+	tap_near(ev.J, 0.25, 0, 2e-4, "  cost: the response's effective duration 1/4 s (%.8f)", ev.J);
+	tap_ok(ev.jstep == ev.J && ev.jimp == 0, "  all of it the disturbance's");
+	tap_near(ev.overshoot, 0, 1e-12, 0, "  no swing past zero");
+	tap_near(ev.settling, log(50) / 4, 0.011, 0, "  within 2 %% of the peak after ln(50)/4 s "
+		 "(%.4f)", ev.settling);
+	aqtg_tune_plant_release(&p);
+}
+
 int main(void)
 {
 	aqtg_err_clear(&e);
@@ -358,6 +389,7 @@ int main(void)
 	test_cascade();
 	test_held();
 	test_damping();
+	test_regulation();
 	test_pa34();
 	return tap_done();
 }
