@@ -111,7 +111,13 @@ t1=$(date +%s)
 check "an endless document is stopped at the timeout ($((t1 - t0)) s): $msg" \
 	[ "$rc" -ne 0 ] && [ $((t1 - t0)) -lt 15 ] && echo "$msg" | grep -q 'did not finish in time'
 sleep 1
-check "no pdflatex is left running on it" sh -c "! pgrep -f '[p]dflatex.*loop[.]tex' >/dev/null"
+# Only this test's: another run of the suite may be compiling its own
+# loop.tex at the same time, in its own folder.
+left=
+for p in $(pgrep pdflatex 2>/dev/null); do
+	[ "$(readlink "/proc/$p/cwd" 2>/dev/null)" = "$(cd "$out/loop" && pwd -P)" ] && left="$left $p"
+done
+check "no pdflatex is left running on it${left:+ (pids$left)}" [ -z "$left" ]
 
 # The size of a full report (20 cases, 40 figures), on request: it takes
 # about half a minute.
