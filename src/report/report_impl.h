@@ -62,6 +62,7 @@ enum { TUNING_J, TUNING_GM, TUNING_PM, TUNING_ZETA, TUNING_ZETA_REQ, TUNING_OVER
 typedef struct tuning_point {
 	char *label;
 	double v[TUNING_NUMS];
+	double g[3];        /* the gains at the point (a schedule's); NaN: the loop's */
 	int stable;
 	aqtg_h5_series t, step, impulse;
 } tuning_point;

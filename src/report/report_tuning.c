@@ -45,6 +45,15 @@ static int read_point(aqtg_h5r *h, const char *path, tuning_point *p, aqtg_err *
 			continue;
 		rc = aqtg_h5r_attr_double(h, path, point_attrs[k], &p->v[k], e);
 	}
+	p->g[0] = p->g[1] = p->g[2] = NAN;
+	if (rc == 0 && has(&attrs, "gains")) {
+		double *g = NULL;
+		size_t ng = 0;
+
+		if ((rc = aqtg_h5r_attr_doubles(h, path, "gains", &g, &ng, e)) == 0 && ng == 3)
+			memcpy(p->g, g, sizeof p->g);
+		aqtg_free(g);
+	}
 	aqtg_h5_names_release(&attrs);
 	if (rc < 0)
 		return rc;
@@ -266,6 +275,31 @@ static int responses_figure(aqtg_report *r, const tuning_loop *l, size_t idx, co
 	return 0;
 }
 
+/* A loop scheduled over speed flew other gains at some points: say which. */
+static void scheduled_gains(aqtg_report *r, const tuning_loop *l)
+{
+	int any = 0;
+
+	for (size_t k = 0; k < l->np; k++) {
+		const tuning_point *p = &l->p[k];
+		char a[3][AQTG_TEX_NUM_MAX], line[400];
+
+		if (isnan(p->g[0]) || (p->g[0] == l->g[0] && p->g[1] == l->g[1] && p->g[2] == l->g[2]))
+			continue;
+		if (!any++)
+			aqtg_tex_raw(r->t, "\\noindent Scheduled over IAS, the gains at the points "
+				     "where they differ:\n\\begin{itemize}\n");
+		snprintf(line, sizeof line, "%s: Kp %s, Ki %s, Kd %s", p->label,
+			 aqtg_tex_fmt_num(a[0], p->g[0], 4), aqtg_tex_fmt_num(a[1], p->g[1], 4),
+			 aqtg_tex_fmt_num(a[2], p->g[2], 4));
+		aqtg_tex_raw(r->t, "\\item ");
+		aqtg_tex_text(r->t, line);
+		aqtg_tex_raw(r->t, "\n");
+	}
+	if (any)
+		aqtg_tex_raw(r->t, "\\end{itemize}\n");
+}
+
 int aqtg_report_tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e)
 {
 	const report_tuning *t = &r->tuning;
@@ -298,6 +332,7 @@ int aqtg_report_tuning_appendix(aqtg_report *r, const char *dir, aqtg_err *e)
 		aqtg_tex_paragraph(r->t, text);
 		if (!l->np)
 			continue;
+		scheduled_gains(r, l);
 		point_table(r, l);
 		TRY(responses_figure(r, l, i, dir, e));
 	}
