@@ -296,8 +296,9 @@ static int bind_limits(const aqtg_closedloop *cl, bloop *L, aqtg_quantity q, aqt
 }
 
 /* A loop with a schedule flies the gains of the trim's indicated airspeed
- * throughout the case: the maneuvers leave their trim speed, but the gains
- * of an autopilot that stays the same through a test are what a QTG asks. */
+ * throughout the case, though the maneuver leaves that speed: one set of
+ * gains per test, so that what the test records is the aircraft's response
+ * and not that of a gain changing under it. */
 static int bind_gains(const aqtg_closedloop *cl, const aqtg_gains *g, bloop *L,
 		      aqtg_quantity eq, aqtg_quantity cq, aqtg_err *e)
 {
