@@ -667,35 +667,29 @@ int aqtg_extract_rate(const double *t, const double *v, size_t n, double t0, dou
 int aqtg_extract_gradient(const double *x, const double *y, size_t n,
 			  aqtg_gradient *out, aqtg_err *err)
 {
-	double mx = 0, my = 0, sxx = 0, syy = 0, sxy = 0, rss = 0;
+	double my = 0, syy = 0, rss = 0;
 
 	if (!x || !y || n < 2)
 		return aqtg_error(err, AQTG_EINPUT, "gradient: %zu points, at least 2 needed", n);
 	for (size_t i = 0; i < n; i++) {
 		if (!isfinite(x[i]) || !isfinite(y[i]))
 			return aqtg_error(err, AQTG_EINPUT, "gradient: point %zu is not finite", i);
-		mx += x[i];
 		my += y[i];
 	}
-	mx /= (double)n;
 	my /= (double)n;
-	for (size_t i = 0; i < n; i++) {
-		sxx += (x[i] - mx) * (x[i] - mx);
-		syy += (y[i] - my) * (y[i] - my);
-		sxy += (x[i] - mx) * (y[i] - my);
-	}
-	if (!(sxx > 0))
-		return aqtg_error(err, AQTG_EINPUT, "gradient: all %zu points at the same x = %g", n, mx);
-	out->n = n;
-	out->slope = sxy / sxx;
-	out->intercept = my - out->slope * mx;
-	out->sign = out->slope > 0 ? 1 : out->slope < 0 ? -1 : 0;
-	out->r = n > 2 && syy > 0 ? sxy / sqrt(sxx * syy) : NAN;
+	if (aqtg_xtr_line(x, y, n, &out->slope, &out->intercept))
+		return aqtg_error(err, AQTG_EINPUT, "gradient: all %zu points at the same x = %g", n,
+				  x[0]);
 	for (size_t i = 0; i < n; i++) {
 		double e = y[i] - (out->intercept + out->slope * x[i]);
 
+		syy += (y[i] - my) * (y[i] - my);
 		rss += e * e;
 	}
+	out->n = n;
+	out->sign = out->slope > 0 ? 1 : out->slope < 0 ? -1 : 0;
+	/* r^2 = 1 - rss/syy for a least-squares line, r with the slope's sign */
+	out->r = n > 2 && syy > 0 ? out->sign * sqrt(fmax(0, 1 - rss / syy)) : NAN;
 	out->resid_std = sqrt(rss / (double)n);
 	return AQTG_OK;
 }

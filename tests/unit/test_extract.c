@@ -413,6 +413,17 @@ static void check_snapshot_gradient(void)
 
 		tap_ok(aqtg_extract_gradient(same, y, 3, &g, &err) == AQTG_EINPUT, "gradient: one x refused");
 	}
+	{
+		/* scattered points, worked by hand: sxx 5, syy 4.75, sxy 4.5 */
+		const double sx[] = { 0, 1, 2, 3 }, sy[] = { 0, 1, 1, 3 };
+
+		tap_ok(aqtg_extract_gradient(sx, sy, 4, &g, &err) == 0, "gradient: scattered points fitted");
+		tap_near(g.slope, 0.9, 1e-14, 0, "gradient: slope sxy/sxx = 0.9");
+		tap_near(g.intercept, -0.1, 1e-14, 0, "gradient: intercept 1.25 - 0.9 * 1.5 = -0.1");
+		tap_near(g.r, 4.5 / sqrt(5 * 4.75), 1e-14, 0, "gradient: r = sxy / sqrt(sxx syy)");
+		tap_near(g.resid_std, sqrt((4.75 - 0.9 * 4.5) / 4), 1e-14, 0,
+			 "gradient: rms residual sqrt((syy - slope sxy) / n)");
+	}
 }
 
 static void check_helpers(void)
