@@ -27,6 +27,10 @@ int aqtg_h5r_open(const char *path, aqtg_h5r **out, aqtg_err *e);
 /* As aqtg_h5r_open, for a file the user named: one that is missing or not
  * HDF5 is bad input, AQTG_EINPUT, not an error of aqtg. */
 int aqtg_h5r_open_input(const char *path, aqtg_h5r **out, aqtg_err *e);
+/* As aqtg_h5r_open_input, for the results file of aqtg run (aqtg-results(5)):
+ * a file without its root attributes aqtg_version and cases is bad input,
+ * named as such. */
+int aqtg_h5r_open_results(const char *path, aqtg_h5r **out, aqtg_err *e);
 /* NULL is accepted. */
 void aqtg_h5r_close(aqtg_h5r *r);
 

@@ -207,15 +207,7 @@ static int open_side(side *s, aqtg_err *e)
 {
 	int rc;
 
-	TRY(aqtg_h5r_open_input(s->path, &s->r, e));
-	for (int k = 0; k < 2; k++) {
-		const char *need = k ? "aqtg_version" : "cases";
-
-		TRY(has_attr(s, "/", need, e));
-		if (rc == 0)
-			return aqtg_error(e, AQTG_EINPUT, "%s is not an aqtg results file (no root "
-					  "attribute %s; see aqtg-results(5))", s->path, need);
-	}
+	TRY(aqtg_h5r_open_results(s->path, &s->r, e));
 	TRY(aqtg_h5r_attr_strings(s->r, "/", "cases", &s->cases, e));
 	TRY(opt_string(s, "/", "plan_name", &s->plan_name, e));
 	TRY(has_attr(s, "/", "input_files", e));

@@ -1106,7 +1106,7 @@ int aqtg_report_write_opts(const char *path, const aqtg_report_opts *o, const ch
 		aqtg_report_destroy(r);
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
 	}
-	if ((rc = aqtg_h5r_open_input(path, &h, e)) < 0)
+	if ((rc = aqtg_h5r_open_results(path, &h, e)) < 0)
 		goto fail;
 	if ((rc = aqtg_report_read(r, h, e)) < 0) {
 		if (rc != AQTG_ENOMEM) {

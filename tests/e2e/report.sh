@@ -68,7 +68,7 @@ case "$out" in *"bad.h5"*) ok "the message names the file" ;; *) not_ok "message
 "$AQTG" -q linearize "$top_srcdir/aircraft/pa34" cruise -o "$tmp/linear.h5" >/dev/null
 run_aqtg report "$tmp/linear.h5" -o "$tmp/x"
 check "an HDF5 file that is not a run's results: exit 2" [ "$rc" -eq 2 ]
-case "$out" in *"not a results file"*"aqtg_version"*) ok "the message says what is missing" ;; *) not_ok "message: $out" ;; esac
+case "$out" in *"linear.h5 is not an aqtg results file"*"aqtg_version"*) ok "the message says what is missing" ;; *) not_ok "message: $out" ;; esac
 run_aqtg report
 check "no results file: exit 2" [ "$rc" -eq 2 ]
 
