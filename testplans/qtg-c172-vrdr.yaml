@@ -129,16 +129,16 @@ cases:
     title: Longitudinal static stability, cruise
     reference: "Part 60 App. B, Table B2A, 2.c.(7); VRDR 3.19.1 (test 2b8)"
     objective: column against airspeed, pitch control only, trim and power fixed
-    procedure: "from trim at 4500 ft and 90 KIAS, the pitch controller alone holds 80, 70, 100 and 110 KIAS for 30 s each (VRDR 3.19.1 holds each 5 s at least); throttle and trim fixed, wings by the wheel"
+    procedure: "from trim at 4500 ft and 90 KIAS, the pitch controller alone holds 80, 70, 100 and 110 KIAS for 30 s each (VRDR 3.19.1 holds each 5 s at least), its reference moving at 2 kt/s between them (a smooth change of speed, not a column step to the stop); throttle and trim fixed, wings by the wheel"
     condition: cruise
     set: {altitude: 4500 ft, ias: 90 kt, dt_isa: 0 K}
     duration: 150 s
     loops: [ias_column, phi_wheel, psi_phi]
     inputs:
-      - {input: ias_column.reference, step: -10 kt, at: 30 s}
-      - {input: ias_column.reference, step: -10 kt, at: 60 s}
-      - {input: ias_column.reference, step: 30 kt, at: 90 s}
-      - {input: ias_column.reference, step: 10 kt, at: 120 s}
+      - {input: ias_column.reference, ramp: -2 kt/s, at: 30 s, duration: 5 s}
+      - {input: ias_column.reference, ramp: -2 kt/s, at: 60 s, duration: 5 s}
+      - {input: ias_column.reference, ramp: 2 kt/s, at: 90 s, duration: 15 s}
+      - {input: ias_column.reference, ramp: 2 kt/s, at: 120 s, duration: 5 s}
     evaluate:
       - name: positive static stability
         extract: gradient
