@@ -220,15 +220,31 @@ static void show(const aqtg_eval_result *m, double v, char *buf, size_t len)
 		display(v, m->unit, buf, len);
 }
 
+/* The widths of the case and condition columns: the longest of the plan's
+ * names, so that a long id does not push its row out of line. */
+static void widths(const run *r, int *iw, int *cw)
+{
+	size_t a = 16, b = 10;
+
+	for (size_t i = 0; i < r->njobs; i++) {
+		a = strlen(r->jobs[i].pc->id) > a ? strlen(r->jobs[i].pc->id) : a;
+		b = strlen(r->jobs[i].pc->condition) > b ? strlen(r->jobs[i].pc->condition) : b;
+	}
+	*iw = (int)a;
+	*cw = (int)b;
+}
+
 static void report(run *r, const job *j)
 {
 	size_t done = r->finished;
+	int iw, cw;
 
 	if (r->tty && aqtg_verbosity > 0)
 		fputs("\r\033[K", stdout);
 	if (aqtg_verbosity > 0) {
-		printf("[%zu/%zu] %-16s %-10s %-12s %7.1f s flown in %6.2f s  %s\n", done,
-		       r->njobs, j->pc->id, j->pc->condition, aqtg_case_status_name(j->status),
+		widths(r, &iw, &cw);
+		printf("[%zu/%zu] %-*s %-*s %-12s %7.1f s flown in %6.2f s  %s\n", done,
+		       r->njobs, iw, j->pc->id, cw, j->pc->condition, aqtg_case_status_name(j->status),
 		       j->flown, j->wall, aqtg_verdict_name(j->verdict));
 		if (j->status != AQTG_CASE_OK)
 			printf("        %s\n", j->message);
@@ -426,13 +442,15 @@ done:
 static void summary(const run *r, const char *path, int written)
 {
 	size_t ok = 0, count[3] = { 0, 0, 0 };
+	int iw, cw;
 
-	printf("\n%-16s %-10s %-12s %9s %9s  %s\n", "case", "condition", "result", "flown [s]",
-	       "wall [s]", "verdict");
+	widths(r, &iw, &cw);
+	printf("\n%-*s %-*s %-12s %9s %9s  %s\n", iw, "case", cw, "condition", "result",
+	       "flown [s]", "wall [s]", "verdict");
 	for (size_t i = 0; i < r->njobs; i++) {
 		const job *j = &r->jobs[i];
 
-		printf("%-16s %-10s %-12s %9.1f %9.2f  %s\n", j->pc->id, j->pc->condition,
+		printf("%-*s %-*s %-12s %9.1f %9.2f  %s\n", iw, j->pc->id, cw, j->pc->condition,
 		       aqtg_case_status_name(j->status), j->flown, j->wall,
 		       aqtg_verdict_name(j->verdict));
 		ok += j->status == AQTG_CASE_OK;
