@@ -35,6 +35,7 @@ typedef struct job {
 	aqtg_eval_result *metrics;
 	size_t nmetrics;
 	aqtg_modes *modes;        /* of the linear model at the trim, for the results */
+	aqtg_modes *cl_modes;     /* of the closed loop at the start, when the case flies loops */
 	double mass, cg[3];       /* kg; m, the aircraft file's frame; mass NAN: none */
 	aqtg_verdict verdict;
 	char verdict_reason[512];
@@ -176,7 +177,8 @@ static void fly_and_trim(run *r, aqtg_session *s, job *j)
 		aqtg_fly_in in = { .name = pc->id, .m = s->m, .c = r->c, .g = r->g,
 				   .x0 = j->x0, .u0 = j->u0, .y0 = j->y0, .loops = pc->loops,
 				   .nloops = pc->nloops, .ci = pc->inputs, .duration = pc->duration,
-				   .dt = 1.0 / aqtg_plan_sample_rate(r->plan) };
+				   .dt = 1.0 / aqtg_plan_sample_rate(r->plan),
+				   .cl_modes = pc->nloops ? &j->cl_modes : NULL };
 
 		rc = aqtg_fly(&in, &j->rec, &e);
 	}
@@ -234,6 +236,21 @@ static void widths(const run *r, int *iw, int *cw)
 	*cw = (int)b;
 }
 
+/* A closed loop that grows within the case's own duration is said: the
+ * loops, or their gains, do not hold this aircraft here, whatever the
+ * verdict of the recorded response. */
+static void unstable_loops(const job *j)
+{
+	for (size_t k = 0; j->cl_modes && k < aqtg_modes_count(j->cl_modes); k++) {
+		const aqtg_mode *m = aqtg_modes_get(j->cl_modes, k);
+
+		if (m->t_double < j->pc->duration)
+			printf("        warning: with its loops closed the aircraft is unstable at "
+			       "the start: %s, sigma %+.3g 1/s, doubles in %.3g s\n",
+			       aqtg_mode_kind_name(m->kind), m->re, m->t_double);
+	}
+}
+
 static void report(run *r, const job *j)
 {
 	size_t done = r->finished;
@@ -248,6 +265,7 @@ static void report(run *r, const job *j)
 		       j->flown, j->wall, aqtg_verdict_name(j->verdict));
 		if (j->status != AQTG_CASE_OK)
 			printf("        %s\n", j->message);
+		unstable_loops(j);
 		for (size_t k = 0; k < j->nmetrics; k++) {
 			const aqtg_eval_result *m = &j->metrics[k];
 
@@ -406,7 +424,7 @@ static int write_results(const run *r, const char *path, int force, aqtg_err *e)
 					    .message = j->message, .rec = j->rec,
 					    .verdict = j->verdict, .verdict_reason = j->verdict_reason,
 					    .nmetrics = j->nmetrics, .metrics = j->metrics,
-					    .modes = j->modes, .gains = r->g,
+					    .modes = j->modes, .cl_modes = j->cl_modes, .gains = r->g,
 					    .mass = j->mass,
 					    .cg = { j->cg[0], j->cg[1], j->cg[2] },
 					    .objective = j->pc->objective,
@@ -645,6 +663,7 @@ done:
 		aqtg_rec_destroy(r.jobs[i].rec);
 		aqtg_eval_results_release(r.jobs[i].metrics, r.jobs[i].nmetrics);
 		aqtg_modes_destroy(r.jobs[i].modes);
+		aqtg_modes_destroy(r.jobs[i].cl_modes);
 		aqtg_free(r.jobs[i].metrics);
 		aqtg_free(r.jobs[i].x0);
 		aqtg_free(r.jobs[i].u0);

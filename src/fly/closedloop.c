@@ -19,6 +19,7 @@
 #include "fly/simulate.h"
 #include "io/units.h"
 #include "model/aircraft_impl.h"   /* the flap detents, read only */
+#include "solve/linearize.h"
 #include "util/mem.h"
 
 #define TRY(x) do { if ((rc = (x)) < 0) return rc; } while (0)
@@ -1030,6 +1031,97 @@ int aqtg_closedloop_eval(aqtg_closedloop *cl, double t, const double *y, double 
 			cmd[k] = cl->cmd[k];
 	}
 	return 0;
+}
+
+/* ---- the linear closed loop ---- */
+
+static int lin_fn(const double *x, const double *u, double *xdot, double *y, void *user)
+{
+	aqtg_closedloop *cl = user;
+
+	(void)u;
+	(void)y;
+	return core(cl, 0, x, xdot, NULL, &cl->err);
+}
+
+/* A typical size of augmented state i, for the step of the linearisation
+ * and the placing of the modes: the model's own scale, the measure's for a
+ * derivative filter, a tenth of the command's range for an integral term. */
+static double state_scale(const aqtg_closedloop *cl, size_t i)
+{
+	const bloop *L;
+
+	if (i < cl->nx)
+		return aqtg_model_var(cl->m, AQTG_VX, i)->scale;
+	L = &cl->loops[(i - cl->nx) / 2];
+	if ((i - cl->nx) % 2)
+		return aqtg_model_var(cl->m, L->meas_kind, (size_t)L->meas)->scale;
+	return isfinite(L->pid.hi - L->pid.lo) && L->pid.hi > L->pid.lo
+		       ? 0.05 * (L->pid.hi - L->pid.lo) : 0.1;
+}
+
+int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **out,
+			  aqtg_err *e)
+{
+	size_t n = cl->n, nk = 0;
+	double *A = aqtg_calloc(2 * n * n + n, sizeof *A), *Ak = A + n * n, *sc = Ak + n * n;
+	size_t *keep = aqtg_calloc(n, sizeof *keep);
+	const char **names = aqtg_calloc(n, sizeof *names);
+	double dummy = 0, *ks = NULL;
+	aqtg_lin *ln = NULL;
+	aqtg_modes *md = NULL;
+	int rc;
+
+	*out = NULL;
+	if (!A || !keep || !names || !(ks = aqtg_calloc(n, sizeof *ks))) {
+		rc = oom(e);
+		goto done;
+	}
+	for (size_t i = 0; i < n; i++)
+		sc[i] = state_scale(cl, i);
+	if (!(ln = aqtg_lin_create(n, 0, 0, e))) {
+		rc = e->code;
+		goto done;
+	}
+	if ((rc = aqtg_lin_set_x_scale(ln, sc, e)) < 0 ||
+	    (rc = aqtg_lin_run(ln, lin_fn, cl, y0, &dummy, A, NULL, NULL, NULL, e)) < 0)
+		goto done;
+	/* A loop's state that nothing reads or nothing drives (the loop not
+	 * engaged, the integral term of a loop without ki, the filter of one
+	 * without kd) is an artefact of the bookkeeping, not a mode of the
+	 * aircraft flown: left out. */
+	for (size_t j = 0; j < n; j++) {
+		int read = j < cl->nx, driven = j < cl->nx;
+
+		for (size_t i = 0; i < n; i++)
+			if (i != j) {
+				read |= A[i * n + j] != 0;
+				driven |= A[j * n + i] != 0;
+			}
+		if (read && driven) {
+			keep[nk] = j;
+			names[nk] = cl->state_names[j];
+			ks[nk++] = sc[j];
+		}
+	}
+	if ((rc = aqtg_lin_extract(A, n, n, keep, nk, keep, nk, Ak, e)) < 0)
+		goto done;
+	if (!(md = aqtg_modes_create(nk, e))) {
+		rc = e->code;
+		goto done;
+	}
+	if ((rc = aqtg_modes_set_states(md, names, ks, e)) < 0 || (rc = aqtg_modes_run(md, Ak, e)) < 0)
+		goto done;
+	*out = md;
+	md = NULL;
+done:
+	aqtg_modes_destroy(md);
+	aqtg_lin_destroy(ln);
+	aqtg_free(A);
+	aqtg_free(keep);
+	aqtg_free(names);
+	aqtg_free(ks);
+	return rc;
 }
 
 /* ---- events ---- */

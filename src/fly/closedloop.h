@@ -42,6 +42,7 @@
 #include "fly/controller.h"
 #include "fly/inputs.h"
 #include "model/model.h"
+#include "solve/modes.h"
 #include "util/error.h"
 
 typedef struct aqtg_closedloop aqtg_closedloop;
@@ -83,6 +84,17 @@ int aqtg_closedloop_initial(aqtg_closedloop *cl, double *y, aqtg_err *e);
  * outside its range at a trial state (CVODE retries with a smaller step),
  * -1 on a fatal error (aqtg_closedloop_error says which). */
 int aqtg_closedloop_rhs(double t, const double *y, double *ydot, void *user);
+
+/* The modes of the closed loop linearised at the augmented state y0 at
+ * t = 0, in the case's starting mode (after aqtg_closedloop_initial): the
+ * aircraft and the loops engaged from the start, together, by central
+ * differences of aqtg_closedloop_rhs.  The states of the loops that nothing
+ * reads or nothing drives (a loop not engaged, the integral of a loop
+ * without ki, the filter of one without kd) are left out.  *out is the caller's
+ * (aqtg_modes_destroy).  0, the model's error at a perturbed state, or
+ * AQTG_ENOMEM. */
+int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **out,
+			  aqtg_err *e);
 
 /* The event functions: one per event of the case (constant while it is
  * not armed, has fired, or is a time, which is a break), then one timer

@@ -140,8 +140,16 @@ static int fly(flight *f, const aqtg_fly_in *in, aqtg_rec **out, aqtg_err *e)
 		return aqtg_error(e, AQTG_ENOMEM, "out of memory");
 	}
 	if ((rc = aqtg_rec_create(nsig, &f->rec, e)) < 0 || (rc = name_signals(f, e)) < 0 ||
-	    (rc = aqtg_closedloop_initial(f->cl, state, e)) < 0 ||
-	    (rc = aqtg_sim_create(f->naug, aqtg_closedloop_rhs, f->cl, &sim, e)) < 0 ||
+	    (rc = aqtg_closedloop_initial(f->cl, state, e)) < 0)
+		goto done;
+	if (in->cl_modes) {
+		aqtg_err e2;
+
+		/* the modes are a figure beside the flight, not a condition of it */
+		if (aqtg_closedloop_modes(f->cl, state, in->cl_modes, &e2) < 0)
+			*in->cl_modes = NULL;
+	}
+	if ((rc = aqtg_sim_create(f->naug, aqtg_closedloop_rhs, f->cl, &sim, e)) < 0 ||
 	    (rc = aqtg_sim_set_name(sim, in->name, e)) < 0)
 		goto done;
 	{

@@ -10,6 +10,7 @@
 #include "fly/inputs.h"
 #include "fly/record.h"
 #include "model/model.h"
+#include "solve/modes.h"
 #include "util/error.h"
 
 typedef struct aqtg_fly_in {
@@ -23,6 +24,9 @@ typedef struct aqtg_fly_in {
 	const aqtg_case_inputs *ci;      /* NULL: no inputs, no events */
 	double duration;                 /* s */
 	double dt;                       /* s, the sample interval */
+	aqtg_modes **cl_modes;           /* not NULL: gets the modes of the closed loop at
+	                                  * the start (aqtg_closedloop_modes), the caller's;
+	                                  * NULL when they could not be computed */
 } aqtg_fly_in;
 
 /* Flies the case.  *rec (the caller's, to aqtg_rec_destroy) holds every

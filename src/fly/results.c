@@ -168,7 +168,7 @@ static int write_gains(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	return written ? aqtg_h5w_group_end(w, e) : 0;
 }
 
-int aqtg_results_write_modes(aqtg_h5w *w, const aqtg_modes *m, aqtg_err *e)
+static int write_modes(aqtg_h5w *w, const char *group, const aqtg_modes *m, aqtg_err *e)
 {
 	static const struct { const char *n, *u; size_t off; } f[] = {
 		{ "re", "1/s", offsetof(aqtg_mode, re) }, { "im", "rad/s", offsetof(aqtg_mode, im) },
@@ -189,7 +189,7 @@ int aqtg_results_write_modes(aqtg_h5w *w, const aqtg_modes *m, aqtg_err *e)
 	}
 	for (size_t k = 0; k < nm; k++)
 		names[k] = aqtg_mode_kind_name(aqtg_modes_get(m, k)->kind);
-	if ((rc = aqtg_h5w_group_begin(w, "modes", e)) < 0 ||
+	if ((rc = aqtg_h5w_group_begin(w, group, e)) < 0 ||
 	    (rc = aqtg_h5w_attr_strings(w, NULL, "names", names, nm, e)) < 0)
 		goto done;
 	for (size_t j = 0; j < sizeof f / sizeof f[0]; j++) {
@@ -203,6 +203,11 @@ done:
 	aqtg_free(col);
 	aqtg_free(names);
 	return rc;
+}
+
+int aqtg_results_write_modes(aqtg_h5w *w, const aqtg_modes *m, aqtg_err *e)
+{
+	return write_modes(w, "modes", m, e);
 }
 
 static int write_case(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
@@ -240,6 +245,8 @@ static int write_case(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	}
 	if (c->modes)
 		TRY(aqtg_results_write_modes(w, c->modes, e));
+	if (c->cl_modes)
+		TRY(write_modes(w, "closed_loop_modes", c->cl_modes, e));
 	if (c->rec && c->gains)
 		TRY(write_gains(w, c, e));
 	if (c->rec && aqtg_rec_length(c->rec)) {

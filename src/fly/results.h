@@ -48,6 +48,8 @@ typedef struct aqtg_case_result {
 	size_t nmetrics;
 	const aqtg_eval_result *metrics;
 	const aqtg_modes *modes;  /* of the linear model at the trim; NULL for none */
+	const aqtg_modes *cl_modes;  /* of the aircraft with the loops engaged at the start,
+	                              * linearised there; NULL for none */
 	const aqtg_gains *gains;  /* of the loops; those the case flew are kept; NULL: none */
 	const char *objective;    /* texts of the plan for the report; NULL to leave out */
 	const char *procedure;

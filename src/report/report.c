@@ -943,15 +943,15 @@ static void modes_table(aqtg_report *r)
 		int first = 1;
 
 		for (size_t k = 0; k < NCLASSICAL; k++)
-			for (size_t m = 0; m < c->nmodes; m++) {
-				if (strcmp(c->mode_kind.v[m], classical_mode[k]))
+			for (size_t m = 0; m < c->modes.n; m++) {
+				if (strcmp(c->modes.kind.v[m], classical_mode[k]))
 					continue;
 				cells[n * MODE_COLS] = first ? c->id : NULL;
 				cells[n * MODE_COLS + 1] = classical_mode[k];
 				for (size_t j = 0; j < MODE_COLS - 2; j++)
 					cells[n * MODE_COLS + 2 + j] =
 						fmt(buf[n * (MODE_COLS - 2) + j], sizeof buf[0],
-						    c->mode[field[j]][m], 3);
+						    c->modes.v[field[j]][m], 3);
 				first = 0;
 				n++;
 				break;
@@ -966,6 +966,72 @@ static void modes_table(aqtg_report *r)
 		aqtg_tex_paragraph(r->t, "The results file holds no linear modes (an older results "
 				   "file, or no case trimmed).");
 	}
+done:
+	aqtg_free(cells);
+	aqtg_free(buf);
+}
+
+/* Per case that flies loops, the closed loop at its start: the mode with
+ * the largest real part (the position and heading integrators, which no
+ * loop of a QTG case holds, left out) and the least damped oscillation. */
+#define CL_COLS 7
+
+static void closed_loop_table(aqtg_report *r)
+{
+	static const aqtg_tex_col cols[CL_COLS] = {
+		{ "Case", 'l', 0, 0 }, { "Slowest to decay", 'l', 0, 0 }, { "σ (1/s)", 'r', 0, 0 },
+		{ "T2 (s)", 'r', 0, 0 }, { "Least damped", 'l', 0, 0 }, { "ωn (rad/s)", 'r', 0, 0 },
+		{ "ζ", 'r', 0, 0 },
+	};
+	size_t n = 0;
+	const char **cells = aqtg_calloc((r->nc ? r->nc : 1) * CL_COLS, sizeof *cells);
+	char (*buf)[32] = aqtg_calloc((r->nc ? r->nc : 1) * 4, sizeof *buf);
+
+	if (!cells || !buf) {
+		r->oom = 1;
+		goto done;
+	}
+	for (size_t i = 0; i < r->nc; i++) {
+		const report_modes *md = &r->c[i].cl_modes;
+		const char **row = cells + n * CL_COLS;
+		size_t big = md->n, osc = md->n;
+
+		for (size_t m = 0; m < md->n; m++) {
+			const char *k = md->kind.v[m];
+
+			if (strcmp(k, "position") && strcmp(k, "heading") &&
+			    (big == md->n || md->v[REPORT_MODE_RE][m] > md->v[REPORT_MODE_RE][big]))
+				big = m;
+			if (!isnan(md->v[REPORT_MODE_PERIOD][m]) &&
+			    (osc == md->n || md->v[REPORT_MODE_ZETA][m] < md->v[REPORT_MODE_ZETA][osc]))
+				osc = m;
+		}
+		if (big == md->n)
+			continue;
+		row[0] = r->c[i].id;
+		row[1] = md->kind.v[big];
+		row[2] = fmt(buf[4 * n], sizeof buf[0], md->v[REPORT_MODE_RE][big], 3);
+		row[3] = fmt(buf[4 * n + 1], sizeof buf[0], md->v[REPORT_MODE_T_DOUBLE][big], 3);
+		row[4] = osc < md->n ? md->kind.v[osc] : "none";
+		row[5] = osc < md->n ? fmt(buf[4 * n + 2], sizeof buf[0], md->v[REPORT_MODE_WN][osc], 3)
+				     : "–";
+		row[6] = osc < md->n ? fmt(buf[4 * n + 3], sizeof buf[0], md->v[REPORT_MODE_ZETA][osc], 3)
+				     : "–";
+		n++;
+	}
+	if (!n)
+		goto done;
+	aqtg_tex_paragraph(r->t, "The aircraft and the loops a case engages at its start, linearised "
+			   "together at its trim (the whole closed loop, every loop and the coupling "
+			   "between them): the mode slowest to decay, with its real part σ and, when "
+			   "it grows, the time T2 to double; and the least damped oscillation, "
+			   "which may be a loop's own.  The position and heading integrators, which "
+			   "no case holds, are left out; every mode is in the results file "
+			   "(closed_loop_modes).");
+	aqtg_tex_raw(r->t, "{\\footnotesize\n");
+	aqtg_tex_table(r->t, "The closed loop at the start of each case that flies loops", NULL,
+		       cols, CL_COLS, cells, n);
+	aqtg_tex_raw(r->t, "}\n");
 done:
 	aqtg_free(cells);
 	aqtg_free(buf);
@@ -1019,6 +1085,7 @@ static void appendix(aqtg_report *r)
 			   "heading, altitude and position integrators and the engine and "
 			   "controller roots are in the results file, not here.");
 	modes_table(r);
+	closed_loop_table(r);
 	heading(r->t, "Appendix C: the controller gains");
 	aqtg_tex_paragraph(r->t, "The gains of every loop a case flew, as the run's gains file gives "
 			   "them (the error and command in the units shown, SI where it says SI), "

@@ -11,7 +11,15 @@
 
 enum { REPORT_STATES, REPORT_INPUTS, REPORT_OUTPUTS, REPORT_LOADING };
 enum { REPORT_MODE_WN, REPORT_MODE_ZETA, REPORT_MODE_PERIOD, REPORT_MODE_T_HALF,
-       REPORT_MODE_T_DOUBLE };
+       REPORT_MODE_T_DOUBLE, REPORT_MODE_RE, REPORT_NMODE };
+
+/* Modes as the results file keeps them: a kind per mode and, per mode,
+ * REPORT_MODE_* numbers (SI); n = 0 in a file without them. */
+typedef struct report_modes {
+	aqtg_h5_names kind;
+	double *v[REPORT_NMODE];
+	size_t n;
+} report_modes;
 
 /* A trim vector with its names; n = 0 when the case did not trim. */
 typedef struct report_vec {
@@ -42,11 +50,8 @@ typedef struct report_case {
 	aqtg_h5_names loops;            /* the loops the case binds */
 	report_gain *gains;             /* of those loops, where the file has them */
 	size_t ngains;
-	/* The modes of the linear model at the trim: a kind per mode and, per
-	 * mode, REPORT_MODE_* numbers (SI); nmodes = 0 in a file without them. */
-	aqtg_h5_names mode_kind;
-	double *mode[5];
-	size_t nmodes;
+	report_modes modes;             /* of the linear model at the trim */
+	report_modes cl_modes;          /* of the closed loop at the start */
 	int flown;                      /* it has a time history */
 	char path[300];                 /* "/<id>" */
 	char stem[16], fig[32], ctl_fig[32];   /* "caseNN", its figures' names */

@@ -138,29 +138,38 @@ static int read_loops(aqtg_h5r *h, report_case *c, aqtg_err *e)
 	return 0;
 }
 
-/* The linear modes at the trim (aqtg-results(5), modes), if the file has
- * them; one of a size other than the names' is refused. */
-static int read_modes(aqtg_h5r *h, report_case *c, aqtg_err *e)
+/* The modes of group (aqtg-results(5): modes, closed_loop_modes), if the
+ * file has them; one of a size other than the names' is refused. */
+static int read_modes(aqtg_h5r *h, const report_case *c, const char *group, report_modes *md,
+		      aqtg_err *e)
 {
-	static const char *const arr[5] = { "wn", "zeta", "period", "t_half", "t_double" };
+	static const char *const arr[REPORT_NMODE] = { "wn", "zeta", "period", "t_half",
+						       "t_double", "re" };
 	char p[340];
 	int rc;
 
-	snprintf(p, sizeof p, "%s/modes", c->path);
+	snprintf(p, sizeof p, "%s/%s", c->path, group);
 	if (!aqtg_report_exists(h, p))
 		return 0;
-	TRY(names_attr(h, p, "names", &c->mode_kind, e));
-	for (int j = 0; j < 5; j++) {
+	TRY(names_attr(h, p, "names", &md->kind, e));
+	for (int j = 0; j < REPORT_NMODE; j++) {
 		size_t n;
 
-		snprintf(p, sizeof p, "%s/modes/%s", c->path, arr[j]);
-		TRY(values(h, p, &c->mode[j], &n, e));
-		if (n != c->mode_kind.n)
+		snprintf(p, sizeof p, "%s/%s/%s", c->path, group, arr[j]);
+		TRY(values(h, p, &md->v[j], &n, e));
+		if (n != md->kind.n)
 			return aqtg_error(e, AQTG_EINPUT, "%s: %zu values but %zu modes named", p, n,
-					  c->mode_kind.n);
+					  md->kind.n);
 	}
-	c->nmodes = c->mode_kind.n;
+	md->n = md->kind.n;
 	return 0;
+}
+
+static void modes_release(report_modes *md)
+{
+	aqtg_h5_names_release(&md->kind);
+	for (int j = 0; j < REPORT_NMODE; j++)
+		aqtg_free(md->v[j]);
 }
 
 /* The gains of the case's loops (aqtg-results(5), gains), if kept. */
@@ -268,7 +277,8 @@ static int read_case(aqtg_h5r *h, report_case *c, const char *id, size_t k, aqtg
 	}
 	snprintf(p, sizeof p, "%s/time", c->path);
 	c->flown = aqtg_report_exists(h, p);
-	TRY(read_modes(h, c, e));
+	TRY(read_modes(h, c, "modes", &c->modes, e));
+	TRY(read_modes(h, c, "closed_loop_modes", &c->cl_modes, e));
 	TRY(read_loops(h, c, e));
 	return read_gains(h, c, e);
 }
@@ -317,7 +327,8 @@ void aqtg_report_release_case(report_case *c)
 	aqtg_h5_series_release(&c->ev);
 	aqtg_h5_names_release(&c->ev_names);
 	aqtg_h5_names_release(&c->loops);
-	aqtg_h5_names_release(&c->mode_kind);
+	modes_release(&c->modes);
+	modes_release(&c->cl_modes);
 	for (size_t i = 0; i < c->ngains; i++) {
 		aqtg_free(c->gains[i].loop);
 		aqtg_free(c->gains[i].error_unit);
@@ -325,6 +336,4 @@ void aqtg_report_release_case(report_case *c)
 		aqtg_free(c->gains[i].source);
 	}
 	aqtg_free(c->gains);
-	for (int j = 0; j < 5; j++)
-		aqtg_free(c->mode[j]);
 }

@@ -26,6 +26,13 @@ row=$("$AQTG" linearize "$top_srcdir/aircraft/pa34" cruise 2>/dev/null |
 	awk '$1 == "phugoid" { printf "%.3g & %.3g & %.3g & %.3g", $4, $5, $6, $7 }')
 check "  and its frequency, damping and time to half amplitude ($row)" \
 	grep -qF "phugoid & phugoid & $row & " "$tmp/a/small.tex"
+# The closed-loop table: the phugoid case flies only the bank-by-pedal
+# loop, which leaves the longitudinal phugoid of the symmetric twin where
+# it is: its least damped mode is aqtg linearize's phugoid.
+row=$("$AQTG" linearize "$top_srcdir/aircraft/pa34" cruise 2>/dev/null |
+	awk '$1 == "phugoid" { printf "%.3g & %.3g", $4, $5 }')
+check "the closed-loop table: the phugoid case's least damped mode is the phugoid ($row)" \
+	grep -qE "^phugoid & [a-z ]+ & [^&]+ & [^&]+ & phugoid & $row \\\\" "$tmp/a/small.tex"
 # The gains of the loop the phugoid case flies, as aircraft/pa34/gains.yaml
 # gives them (to the report's four digits), with their source: on the
 # case's page and in the appendix.

@@ -38,12 +38,54 @@ if command -v h5diff >/dev/null; then
 		! h5ls "$tmp/a/small.h5/roll/gains" >/dev/null 2>&1 &&
 		ok "a case keeps the gains of the loops it flew, and only those" ||
 		not_ok "the gains kept with the cases"
+	h5ls "$tmp/a/small.h5/phugoid/closed_loop_modes" 2>/dev/null | grep -q '^re  *Dataset' &&
+		! h5ls "$tmp/a/small.h5/roll/closed_loop_modes" >/dev/null 2>&1 &&
+		ok "a case that flies a loop keeps the modes of its closed loop; one without, none" ||
+		not_ok "closed_loop_modes kept with the cases"
 	h5diff "$tmp/a/small.h5" "$tmp/lin.h5" /phugoid/modes /modes >/dev/null 2>&1 &&
 		ok "a case keeps the modes of its trim, those aqtg linearize finds there (h5diff)" ||
 		not_ok "the modes of the phugoid case differ from aqtg linearize's at cruise"
 fi
 
+# A bank loop of the wrong sign holds the trim it starts at (nothing
+# disturbs it), but the linear closed loop diverges: the run says so.
+cat > "$tmp/wrong-gains.yaml" <<EOF
+kind: gains
+loops:
+  phi_wheel:
+    kp: -2
+    ki: 0
+    kd: 0
+    error_unit: rad
+    source: "the wrong sign, on purpose"
+EOF
+cat > "$tmp/wrong.yaml" <<EOF
+kind: testplan
+name: wrong
+title: a bank loop of the wrong sign
+aircraft: $top_srcdir/aircraft/pa34
+controllers: $top_srcdir/testplans/controllers.yaml
+trim_kinds: $top_srcdir/testplans/trim-kinds.yaml
+gains: $tmp/wrong-gains.yaml
+cases:
+  - {id: hold, title: wings held the wrong way, condition: cruise, duration: 10 s, loops: [phi_wheel]}
+EOF
+run_aqtg run "$tmp/wrong.yaml" -o "$tmp/w"
+check "a loop of the wrong sign flies: exit 0" [ "$rc" -eq 0 ]
+case "$out" in *"warning: with its loops closed the aircraft is unstable at the start: "*"doubles in"*)
+	ok "and the run warns that the closed loop is unstable" ;;
+	*) not_ok "no warning of the unstable loop"; echo "$out" | sed 's/^/# /' ;; esac
+run_aqtg run "$small" -o "$tmp/a2"
+case "$out" in *"warning: with its loops closed"*) not_ok "a warning for the shipped gains" ;;
+	*) ok "no such warning with the shipped gains" ;; esac
+
 if [ -n "${PYTHON:-}" ] && "$PYTHON" -c 'import h5py' 2>/dev/null; then
+	"$PYTHON" - "$tmp/w/wrong.h5" <<'PY' && ok "the unstable closed loop's root is in the results: sigma > 0 (h5py)" || not_ok "closed_loop_modes of the wrong loop"
+import sys, h5py
+m = h5py.File(sys.argv[1])["hold/closed_loop_modes"]
+assert max(m["re"][:]) > 0.1, max(m["re"][:])
+assert m["re"].attrs["units"] in (b"1/s", "1/s")
+PY
 	"$PYTHON" - "$tmp/a/small.h5" <<'PY' && ok "the wheel is neutralised at 25 deg of bank and the case ends 10 s later (h5py)" || not_ok "roll case as its procedure says"
 import sys, math, h5py
 f = h5py.File(sys.argv[1])

@@ -15,6 +15,8 @@
 #include "fly/simulate.h"
 #include "fly_trim.h"
 #include "io/yamlx.h"
+#include "solve/linmodes.h"
+#include "tune/tune.h"
 #include "tap.h"
 
 static const double KT = 1852.0 / 3600.0, DEG = 3.14159265358979323846 / 180;
@@ -471,8 +473,110 @@ static void test_schedule(void)
 	world_free(&w);
 }
 
+/* The eigenvalues of a modes analysis, (re, im) with each complex pair
+ * twice, into ev (2 per eigenvalue); their count. */
+static size_t eigen_list(const aqtg_modes *md, double *ev, size_t max)
+{
+	size_t k = 0;
+
+	for (size_t i = 0; i < aqtg_modes_count(md); i++) {
+		const aqtg_mode *m = aqtg_modes_get(md, i);
+
+		for (int s = m->oscillatory ? -1 : 1; s <= 1 && k < max; s += 2, k++) {
+			ev[2 * k] = m->re;
+			ev[2 * k + 1] = s * m->im;
+		}
+	}
+	return k;
+}
+
+/* The largest distance from an eigenvalue of a to the nearest of b,
+ * relative to max(1, |lambda|). */
+static double eigen_gap(const double *a, size_t na, const double *b, size_t nb)
+{
+	double worst = 0;
+
+	for (size_t i = 0; i < na; i++) {
+		double best = INFINITY;
+
+		for (size_t j = 0; j < nb; j++)
+			best = fmin(best, hypot(a[2 * i] - b[2 * j], a[2 * i + 1] - b[2 * j + 1]));
+		worst = fmax(worst, best / fmax(1, hypot(a[2 * i], a[2 * i + 1])));
+	}
+	return worst;
+}
+
+/* The closed loop's modes against two independent constructions: with no
+ * loop, the aircraft's own (aqtg_linear_modes); with the bank loop, the
+ * loop closed analytically on the linear model (aqtg_tune_close, the state
+ * space of the PID written out), whose eigenvalues the linearisation of
+ * the whole closed-loop ODE must reproduce. */
+static void test_modes(void)
+{
+	static const char *const loops[] = { "phi_wheel" };
+	aqtg_closedloop *cl = NULL;
+	aqtg_modes *cm = NULL, *om = NULL, *tm = NULL;
+	aqtg_tune_lin L;
+	aqtg_tune_plant p, q;
+	world w;
+	aqtg_err e;
+	double y0[128], a[256], b[256];
+	size_t na, nb, nx;
+
+	memset(&L, 0, sizeof L);
+	memset(&p, 0, sizeof p);
+	memset(&q, 0, sizeof q);
+	if (world_load(&w, "pa34", 120 * KT, &e) < 0) {
+		tap_ok(0, "modes: the PA-34 loads and trims: %s", e.msg);
+		return;
+	}
+	nx = aqtg_model_size(w.m, AQTG_VX);
+	if (aqtg_closedloop_create(w.m, w.c, w.g, &(aqtg_trim_point){ w.x, w.u, w.y }, NULL, 0,
+				   NULL, &cl, &e) < 0 || aqtg_closedloop_initial(cl, y0, &e) < 0 ||
+	    aqtg_closedloop_modes(cl, y0, &cm, &e) < 0 ||
+	    aqtg_linear_modes(w.m, w.x, w.u, &om, &e) < 0) {
+		tap_ok(0, "modes without a loop: %s", e.msg);
+	} else {
+		na = eigen_list(cm, a, 128);
+		nb = eigen_list(om, b, 128);
+		tap_ok(na == nx && nb == nx, "no loop: %zu eigenvalues, one per state (%zu)", na, nx);
+		tap_ok(eigen_gap(a, na, b, nb) < 1e-9, "  the aircraft's own modes (gap %.1e)",
+		       eigen_gap(a, na, b, nb));
+	}
+	aqtg_closedloop_destroy(cl);
+	aqtg_modes_destroy(cm);
+	cl = NULL;
+	cm = NULL;
+	if (aqtg_closedloop_create(w.m, w.c, w.g, &(aqtg_trim_point){ w.x, w.u, w.y }, loops, 1,
+				   NULL, &cl, &e) < 0 || aqtg_closedloop_initial(cl, y0, &e) < 0 ||
+	    aqtg_closedloop_modes(cl, y0, &cm, &e) < 0 ||
+	    aqtg_tune_lin_run(&L, w.m, w.x, w.u, &e) < 0 ||
+	    aqtg_tune_lin_plant(&L, "wheel", "phi", &p, &e) < 0 ||
+	    aqtg_tune_close(&p, aqtg_closedloop_loop_pid(cl, 0), NULL, 0, &q, &e) < 0 ||
+	    !(tm = aqtg_modes_create(q.n, &e)) || aqtg_modes_run(tm, q.A, &e) < 0) {
+		tap_ok(0, "modes with the bank loop: %s", e.msg);
+	} else {
+		na = eigen_list(cm, a, 128);
+		nb = eigen_list(tm, b, 128);
+		tap_ok(na == nx + 2 && nb == nx + 2,
+		       "bank loop: %zu eigenvalues, the states and the PID's two (%zu)", na, nx + 2);
+		tap_ok(eigen_gap(a, na, b, nb) < 1e-5 && eigen_gap(b, nb, a, na) < 1e-5,
+		       "  those of the loop closed analytically on the linear model (gap %.1e)",
+		       fmax(eigen_gap(a, na, b, nb), eigen_gap(b, nb, a, na)));
+	}
+	aqtg_closedloop_destroy(cl);
+	aqtg_modes_destroy(cm);
+	aqtg_modes_destroy(om);
+	aqtg_modes_destroy(tm);
+	aqtg_tune_plant_release(&p);
+	aqtg_tune_plant_release(&q);
+	aqtg_tune_lin_release(&L);
+	world_free(&w);
+}
+
 int main(void)
 {
+	test_modes();
 	test_roll_event();
 	test_schedule();
 	hold_case("pa34", 140, 140 * KT * 1.075);
