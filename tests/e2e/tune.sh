@@ -175,6 +175,16 @@ run_aqtg tune "$top_srcdir/aircraft/c172p" --loop gamma_column --quick \
 check "a loop that holds nothing over its map: exit 1 ($rc)" [ "$rc" -eq 1 ]
 check "  said so" eval 'echo "$out" | grep -q "loop gamma_column does not hold its variable"'
 
+# The shipped gains fly together: in every case of both shipped plans, the
+# aircraft and all the loops the case engages, linearised as one closed
+# loop at its trim, do not diverge within the case (aqtg run would warn).
+for plan in ftd-level5 qtg-c172-vrdr; do
+	run_aqtg run "$top_srcdir/testplans/$plan.yaml" -o "$tmp/plans"
+	n=$(echo "$out" | grep -c "warning: with its loops closed")
+	check "$plan: every case's loops stable together on the linear closed loop ($n warnings)" \
+		eval '[ "$rc" -le 1 ] && [ "$n" -eq 0 ] && [ -s "$tmp/plans/$plan.h5" ]'
+done
+
 run_aqtg tune
 check "no aircraft: exit 2" [ "$rc" -eq 2 ]
 run_aqtg tune "$top_srcdir/aircraft/pa34" --loop no_such_loop
