@@ -1035,6 +1035,8 @@ int aqtg_closedloop_eval(aqtg_closedloop *cl, double t, const double *y, double 
 
 /* ---- the linear closed loop ---- */
 
+/* The closed loop at the case's start, t = 0: the loops engaged from the
+ * start closed, the inputs as they stand then. */
 static int lin_fn(const double *x, const double *u, double *xdot, double *y, void *user)
 {
 	aqtg_closedloop *cl = user;
@@ -1046,7 +1048,8 @@ static int lin_fn(const double *x, const double *u, double *xdot, double *y, voi
 
 /* A typical size of augmented state i, for the step of the linearisation
  * and the placing of the modes: the model's own scale, the measure's for a
- * derivative filter, a tenth of the command's range for an integral term. */
+ * derivative filter, a twentieth of the command's range for an integral
+ * term (0.1 of a pilot control's -1 to 1). */
 static double state_scale(const aqtg_closedloop *cl, size_t i)
 {
 	const bloop *L;
