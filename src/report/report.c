@@ -354,6 +354,24 @@ static void case_facts(aqtg_report *r, const report_case *c)
 #define GAIN_COLS 7
 #define MAX_CASE_LOOPS 16
 
+/* Of a closed loop's modes, the least stable, with the largest real part
+ * (the position and heading integrators, which no loop of a QTG case
+ * holds, left out), and the least damped oscillation; md->n for none. */
+static void cl_summary(const report_modes *md, size_t *big, size_t *osc)
+{
+	*big = *osc = md->n;
+	for (size_t m = 0; m < md->n; m++) {
+		const char *k = md->kind.v[m];
+
+		if (strcmp(k, "position") && strcmp(k, "heading") &&
+		    (*big == md->n || md->v[REPORT_MODE_RE][m] > md->v[REPORT_MODE_RE][*big]))
+			*big = m;
+		if (!isnan(md->v[REPORT_MODE_PERIOD][m]) &&
+		    (*osc == md->n || md->v[REPORT_MODE_ZETA][m] < md->v[REPORT_MODE_ZETA][*osc]))
+			*osc = m;
+	}
+}
+
 /* Loops and their gains, in the gains file's units, with their source. */
 static void gains_table(aqtg_report *r, const report_gain *const *g, size_t n, const char *caption)
 {
@@ -390,6 +408,41 @@ done:
 	aqtg_free(buf);
 }
 
+/* What the closed loop at the start does, for the case's page. */
+static void case_closed_loop(aqtg_report *r, const report_case *c)
+{
+	const report_modes *md = &c->cl_modes;
+	char text[640], sig[32], t2[32] = "", wn[32], z[32], osc_text[200] = "";
+	const char *verdict;
+	size_t big, osc;
+	double re, tdbl;
+
+	cl_summary(md, &big, &osc);
+	if (big == md->n)
+		return;
+	re = md->v[REPORT_MODE_RE][big];
+	tdbl = md->v[REPORT_MODE_T_DOUBLE][big];
+	fmt(sig, sizeof sig, re, 3);
+	/* a growth slower than the case itself (the altitude mode of the
+	 * density gradient) is no divergence of the loops within it */
+	verdict = !(re > 0) ? "are stable" : tdbl > c->t_end ? "grow, but double only after the "
+								 "end of the case"
+							      : "diverge within the case";
+	if (re > 0) {
+		char b[32];
+
+		snprintf(t2, sizeof t2, ", doubling in %s s", fmt(b, sizeof b, tdbl, 3));
+	}
+	if (osc < md->n)
+		snprintf(osc_text, sizeof osc_text, "; least damped oscillation: %s, ωn %s rad/s, "
+			 "ζ %s", md->kind.v[osc], fmt(wn, sizeof wn, md->v[REPORT_MODE_WN][osc], 3),
+			 fmt(z, sizeof z, md->v[REPORT_MODE_ZETA][osc], 3));
+	snprintf(text, sizeof text, "Linearised together at the trim, the aircraft and these loops "
+		 "%s.  Least stable mode: %s, σ %s 1/s%s%s (Appendix B).", verdict, md->kind.v[big],
+		 sig, t2, osc_text);
+	aqtg_tex_paragraph(r->t, text);
+}
+
 static void case_gains(aqtg_report *r, const report_case *c)
 {
 	const report_gain *g[MAX_CASE_LOOPS];
@@ -401,6 +454,7 @@ static void case_gains(aqtg_report *r, const report_case *c)
 		g[n++] = &c->gains[i];
 	subheading(r->t, "Loops and their gains");
 	gains_table(r, g, n, NULL);
+	case_closed_loop(r, c);
 }
 
 static void case_trim(aqtg_report *r, const report_case *c)
@@ -971,15 +1025,13 @@ done:
 	aqtg_free(buf);
 }
 
-/* Per case that flies loops, the closed loop at its start: the mode with
- * the largest real part (the position and heading integrators, which no
- * loop of a QTG case holds, left out) and the least damped oscillation. */
+/* Per case that flies loops, the closed loop at its start (cl_summary). */
 #define CL_COLS 7
 
 static void closed_loop_table(aqtg_report *r)
 {
 	static const aqtg_tex_col cols[CL_COLS] = {
-		{ "Case", 'l', 0, 0 }, { "Slowest to decay", 'l', 0, 0 }, { "σ (1/s)", 'r', 0, 0 },
+		{ "Case", 'l', 0, 0 }, { "Least stable", 'l', 0, 0 }, { "σ (1/s)", 'r', 0, 0 },
 		{ "T2 (s)", 'r', 0, 0 }, { "Least damped", 'l', 0, 0 }, { "ωn (rad/s)", 'r', 0, 0 },
 		{ "ζ", 'r', 0, 0 },
 	};
@@ -994,18 +1046,9 @@ static void closed_loop_table(aqtg_report *r)
 	for (size_t i = 0; i < r->nc; i++) {
 		const report_modes *md = &r->c[i].cl_modes;
 		const char **row = cells + n * CL_COLS;
-		size_t big = md->n, osc = md->n;
+		size_t big, osc;
 
-		for (size_t m = 0; m < md->n; m++) {
-			const char *k = md->kind.v[m];
-
-			if (strcmp(k, "position") && strcmp(k, "heading") &&
-			    (big == md->n || md->v[REPORT_MODE_RE][m] > md->v[REPORT_MODE_RE][big]))
-				big = m;
-			if (!isnan(md->v[REPORT_MODE_PERIOD][m]) &&
-			    (osc == md->n || md->v[REPORT_MODE_ZETA][m] < md->v[REPORT_MODE_ZETA][osc]))
-				osc = m;
-		}
+		cl_summary(md, &big, &osc);
 		if (big == md->n)
 			continue;
 		row[0] = r->c[i].id;
@@ -1023,7 +1066,7 @@ static void closed_loop_table(aqtg_report *r)
 		goto done;
 	aqtg_tex_paragraph(r->t, "The aircraft and the loops a case engages at its start, linearised "
 			   "together at its trim (the whole closed loop, every loop and the coupling "
-			   "between them): the mode slowest to decay, with its real part σ and, when "
+			   "between them): the least stable mode, with its real part σ and, when "
 			   "it grows, the time T2 to double; and the least damped oscillation, "
 			   "which may be a loop's own.  The position and heading integrators, which "
 			   "no case holds, are left out; every mode is in the results file "

@@ -53,6 +53,7 @@ typedef struct report_case {
 	report_modes modes;             /* of the linear model at the trim */
 	report_modes cl_modes;          /* of the closed loop at the start */
 	int flown;                      /* it has a time history */
+	double t_end;                   /* s, the time it was flown to; NAN: not flown */
 	char path[300];                 /* "/<id>" */
 	char stem[16], fig[32], ctl_fig[32];   /* "caseNN", its figures' names */
 } report_case;

@@ -277,6 +277,15 @@ static int read_case(aqtg_h5r *h, report_case *c, const char *id, size_t k, aqtg
 	}
 	snprintf(p, sizeof p, "%s/time", c->path);
 	c->flown = aqtg_report_exists(h, p);
+	c->t_end = NAN;
+	if (c->flown) {
+		aqtg_h5_series t;
+
+		TRY(aqtg_h5r_series(h, p, &t, e));
+		if (t.n)
+			c->t_end = t.v[t.n - 1];
+		aqtg_h5_series_release(&t);
+	}
 	TRY(read_modes(h, c, "modes", &c->modes, e));
 	TRY(read_modes(h, c, "closed_loop_modes", &c->cl_modes, e));
 	TRY(read_loops(h, c, e));

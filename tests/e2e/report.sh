@@ -33,6 +33,8 @@ row=$("$AQTG" linearize "$top_srcdir/aircraft/pa34" cruise 2>/dev/null |
 	awk '$1 == "phugoid" { printf "%.3g & %.3g", $4, $5 }')
 check "the closed-loop table: the phugoid case's least damped mode is the phugoid ($row)" \
 	grep -qE "^phugoid & [a-z ]+ & [^&]+ & [^&]+ & phugoid & $row \\\\" "$tmp/a/small.tex"
+check "  and the case's page says it: a closed loop that does not diverge within the case" \
+	grep -qE "^Linearised together at the trim, the aircraft and these loops (are stable|grow, but double only after the end of the case)\.  Least stable mode: .*least damped oscillation: phugoid" "$tmp/a/small.tex"
 # The gains of the loop the phugoid case flies, as aircraft/pa34/gains.yaml
 # gives them (to the report's four digits), with their source: on the
 # case's page and in the appendix.

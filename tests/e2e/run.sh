@@ -75,6 +75,9 @@ check "a loop of the wrong sign flies: exit 0" [ "$rc" -eq 0 ]
 case "$out" in *"warning: with its loops closed the aircraft is unstable at the start: "*"doubles in"*)
 	ok "and the run warns that the closed loop is unstable" ;;
 	*) not_ok "no warning of the unstable loop"; echo "$out" | sed 's/^/# /' ;; esac
+run_aqtg report "$tmp/w/wrong.h5" -o "$tmp/w/report"
+check "  and its report says the loops diverge within the case" \
+	grep -q "these loops diverge within the case" "$tmp/w/report/wrong.tex"
 run_aqtg run "$small" -o "$tmp/a2"
 case "$out" in *"warning: with its loops closed"*) not_ok "a warning for the shipped gains" ;;
 	*) ok "no such warning with the shipped gains" ;; esac
