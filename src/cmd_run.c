@@ -49,6 +49,7 @@ typedef struct run {
 	size_t njobs, next, finished;
 	pthread_mutex_t lock;
 	int tty;
+	int iw, cw;               /* the widths of the case and condition columns */
 	int internal;             /* a worker failed outside any case */
 	aqtg_err fatal;
 } run;
@@ -224,48 +225,45 @@ static void show(const aqtg_eval_result *m, double v, char *buf, size_t len)
 
 /* The widths of the case and condition columns: the longest of the plan's
  * names, so that a long id does not push its row out of line. */
-static void widths(const run *r, int *iw, int *cw)
+static void widths(run *r)
 {
-	size_t a = 16, b = 10;
-
+	r->iw = 16;
+	r->cw = 10;
 	for (size_t i = 0; i < r->njobs; i++) {
-		a = strlen(r->jobs[i].pc->id) > a ? strlen(r->jobs[i].pc->id) : a;
-		b = strlen(r->jobs[i].pc->condition) > b ? strlen(r->jobs[i].pc->condition) : b;
+		int a = (int)strlen(r->jobs[i].pc->id), b = (int)strlen(r->jobs[i].pc->condition);
+
+		r->iw = a > r->iw ? a : r->iw;
+		r->cw = b > r->cw ? b : r->cw;
 	}
-	*iw = (int)a;
-	*cw = (int)b;
 }
 
-/* A closed loop that grows within the case's own duration is said: the
- * loops, or their gains, do not hold this aircraft here, whatever the
- * verdict of the recorded response. */
+/* A closed loop that grows within the case's own duration is said, on
+ * stderr and also with -q: the loops, or their gains, do not hold this
+ * aircraft here, whatever the verdict of the recorded response. */
 static void unstable_loops(const job *j)
 {
-	for (size_t k = 0; j->cl_modes && k < aqtg_modes_count(j->cl_modes); k++) {
-		const aqtg_mode *m = aqtg_modes_get(j->cl_modes, k);
+	size_t k = j->cl_modes ? aqtg_modes_least_stable(j->cl_modes) : 0;
+	const aqtg_mode *m = j->cl_modes ? aqtg_modes_get(j->cl_modes, k) : NULL;
 
-		if (m->t_double < j->pc->duration)
-			printf("        warning: with its loops closed the aircraft is unstable at "
-			       "the start: %s, sigma %+.3g 1/s, doubles in %.3g s\n",
-			       aqtg_mode_kind_name(m->kind), m->re, m->t_double);
-	}
+	if (m && m->t_double < j->pc->duration)
+		fprintf(stderr, "aqtg run: warning: %s: with its loops closed the aircraft is unstable "
+			"at the start: %s, sigma %+.3g 1/s, doubles in %.3g s, within the case's %g s\n",
+			j->pc->id, aqtg_mode_kind_name(m->kind), m->re, m->t_double, j->pc->duration);
 }
 
 static void report(run *r, const job *j)
 {
 	size_t done = r->finished;
-	int iw, cw;
 
 	if (r->tty && aqtg_verbosity > 0)
 		fputs("\r\033[K", stdout);
 	if (aqtg_verbosity > 0) {
-		widths(r, &iw, &cw);
 		printf("[%zu/%zu] %-*s %-*s %-12s %7.1f s flown in %6.2f s  %s\n", done,
-		       r->njobs, iw, j->pc->id, cw, j->pc->condition, aqtg_case_status_name(j->status),
+		       r->njobs, r->iw, j->pc->id, r->cw, j->pc->condition,
+		       aqtg_case_status_name(j->status),
 		       j->flown, j->wall, aqtg_verdict_name(j->verdict));
 		if (j->status != AQTG_CASE_OK)
 			printf("        %s\n", j->message);
-		unstable_loops(j);
 		for (size_t k = 0; k < j->nmetrics; k++) {
 			const aqtg_eval_result *m = &j->metrics[k];
 
@@ -290,6 +288,8 @@ static void report(run *r, const job *j)
 			}
 		}
 	}
+	fflush(stdout);
+	unstable_loops(j);
 	if (r->tty && aqtg_verbosity > 0 && done < r->njobs) {
 		int width = 40, fill = (int)(width * done / r->njobs);
 
@@ -424,7 +424,8 @@ static int write_results(const run *r, const char *path, int force, aqtg_err *e)
 					    .message = j->message, .rec = j->rec,
 					    .verdict = j->verdict, .verdict_reason = j->verdict_reason,
 					    .nmetrics = j->nmetrics, .metrics = j->metrics,
-					    .modes = j->modes, .cl_modes = j->cl_modes, .gains = r->g,
+					    .modes = j->modes, .cl_modes = j->cl_modes,
+					    .duration = j->pc->duration, .gains = r->g,
 					    .mass = j->mass,
 					    .cg = { j->cg[0], j->cg[1], j->cg[2] },
 					    .objective = j->pc->objective,
@@ -460,15 +461,13 @@ done:
 static void summary(const run *r, const char *path, int written)
 {
 	size_t ok = 0, count[3] = { 0, 0, 0 };
-	int iw, cw;
 
-	widths(r, &iw, &cw);
-	printf("\n%-*s %-*s %-12s %9s %9s  %s\n", iw, "case", cw, "condition", "result",
+	printf("\n%-*s %-*s %-12s %9s %9s  %s\n", r->iw, "case", r->cw, "condition", "result",
 	       "flown [s]", "wall [s]", "verdict");
 	for (size_t i = 0; i < r->njobs; i++) {
 		const job *j = &r->jobs[i];
 
-		printf("%-*s %-*s %-12s %9.1f %9.2f  %s\n", iw, j->pc->id, cw, j->pc->condition,
+		printf("%-*s %-*s %-12s %9.1f %9.2f  %s\n", r->iw, j->pc->id, r->cw, j->pc->condition,
 		       aqtg_case_status_name(j->status), j->flown, j->wall,
 		       aqtg_verdict_name(j->verdict));
 		ok += j->status == AQTG_CASE_OK;
@@ -614,6 +613,7 @@ int aqtg_cmd_run(int argc, char **argv)
 	r.g = gains;
 	r.njobs = n;
 	r.tty = isatty(STDOUT_FILENO);
+	widths(&r);
 	pthread_mutex_init(&r.lock, NULL);
 	if (aqtg_verbosity > 0)
 		printf("aqtg run %s: %zu case%s of %s, %d job%s\n", aqtg_plan_name(plan), n,

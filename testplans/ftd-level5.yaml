@@ -159,7 +159,7 @@ cases:
     title: Longitudinal static stability
     reference: "Part 60 App. B, Table B2A, 2.c.(7)"
     objective: column position versus airspeed at two speeds above and two below the trim speed, trim and power fixed (snapshots)
-    procedure: "from the approach trim the airspeed loop moves the column to hold 5 and 10 kt above, then 5 and 10 kt below the trim speed, 30 s at each, its reference moving at 2 kt/s between them (a smooth change of speed, not a column step to the stop); throttle and pitch trim stay at the trim; wings and heading held by the wheel, sideslip by the pedals"
+    procedure: "from the approach trim the airspeed loop moves the column to hold 5 and 10 kt above, then 5 and 10 kt below the trim speed, one every 30 s, its reference moving at 2 kt/s between them (a smooth change of speed, not a column step to the stop), so that each is held 22 s at least before the next change, the last 10 s of each judged; throttle and pitch trim stay at the trim; wings and heading held by the wheel, sideslip by the pedals"
     condition: approach
     duration: 150 s
     loops: [ias_column, phi_wheel, psi_phi, beta_pedal]

@@ -129,7 +129,7 @@ cases:
     title: Longitudinal static stability, cruise
     reference: "Part 60 App. B, Table B2A, 2.c.(7); VRDR 3.19.1 (test 2b8)"
     objective: column against airspeed, pitch control only, trim and power fixed
-    procedure: "from trim at 4500 ft and 90 KIAS, the pitch controller alone holds 80, 70, 100 and 110 KIAS for 30 s each (VRDR 3.19.1 holds each 5 s at least), its reference moving at 2 kt/s between them (a smooth change of speed, not a column step to the stop); throttle and trim fixed, wings by the wheel"
+    procedure: "from trim at 4500 ft and 90 KIAS, the pitch controller alone holds 80, 70, 100 and 110 KIAS, one every 30 s (VRDR 3.19.1 holds each 5 s at least), its reference moving at 2 kt/s between them (a smooth change of speed, not a column step to the stop), so that each is held 15 s at least before the next change, the last 10 s of each judged; throttle and trim fixed, wings by the wheel"
     condition: cruise
     set: {altitude: 4500 ft, ias: 90 kt, dt_isa: 0 K}
     duration: 150 s

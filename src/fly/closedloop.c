@@ -1067,12 +1067,13 @@ int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **ou
 			  aqtg_err *e)
 {
 	size_t n = cl->n, nk = 0;
-	double *A = aqtg_calloc(2 * n * n + n, sizeof *A), *Ak = A + n * n, *sc = Ak + n * n;
+	double *A = aqtg_calloc(2 * n * n + n, sizeof *A), *Ak, *sc;
 	size_t *keep = aqtg_calloc(n, sizeof *keep);
 	const char **names = aqtg_calloc(n, sizeof *names);
 	double dummy = 0, *ks = NULL;
 	aqtg_lin *ln = NULL;
 	aqtg_modes *md = NULL;
+	aqtg_err saved = cl->err;
 	int rc;
 
 	*out = NULL;
@@ -1080,6 +1081,8 @@ int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **ou
 		rc = oom(e);
 		goto done;
 	}
+	Ak = A + n * n;
+	sc = Ak + n * n;
 	for (size_t i = 0; i < n; i++)
 		sc[i] = state_scale(cl, i);
 	if (!(ln = aqtg_lin_create(n, 0, 0, e))) {
@@ -1118,6 +1121,9 @@ int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **ou
 	*out = md;
 	md = NULL;
 done:
+	/* a perturbed state's failure is this call's, not the flight's to
+	 * report later as the cause of a divergence */
+	cl->err = saved;
 	aqtg_modes_destroy(md);
 	aqtg_lin_destroy(ln);
 	aqtg_free(A);

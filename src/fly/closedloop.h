@@ -90,9 +90,10 @@ int aqtg_closedloop_rhs(double t, const double *y, double *ydot, void *user);
  * aircraft and the loops engaged from the start, together, by central
  * differences of aqtg_closedloop_rhs.  The states of the loops that nothing
  * reads or nothing drives (a loop not engaged, the integral of a loop
- * without ki, the filter of one without kd) are left out.  *out is the caller's
- * (aqtg_modes_destroy).  0, the model's error at a perturbed state, or
- * AQTG_ENOMEM. */
+ * without ki, the filter of one without kd or a derivative filter) are left
+ * out.  *out is the caller's (aqtg_modes_destroy).  0; the model's error at a
+ * perturbed state, or AQTG_ERANGE for a non-finite derivative; AQTG_EINPUT
+ * for a non-finite y0; AQTG_ESOLVER when the eigenvalues fail; AQTG_ENOMEM. */
 int aqtg_closedloop_modes(aqtg_closedloop *cl, const double *y0, aqtg_modes **out,
 			  aqtg_err *e);
 

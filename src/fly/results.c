@@ -168,7 +168,12 @@ static int write_gains(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	return written ? aqtg_h5w_group_end(w, e) : 0;
 }
 
-static int write_modes(aqtg_h5w *w, const char *group, const aqtg_modes *m, aqtg_err *e)
+/* The modes of m as the group named group; with duration (not NULL: the
+ * closed loop's), also which mode is the least stable and which the least
+ * damped (aqtg_modes_least_*, -1 for none) and the case's duration, so
+ * that a reader judges "within the case" as aqtg run did. */
+static int write_modes(aqtg_h5w *w, const char *group, const aqtg_modes *m,
+		       const double *duration, aqtg_err *e)
 {
 	static const struct { const char *n, *u; size_t off; } f[] = {
 		{ "re", "1/s", offsetof(aqtg_mode, re) }, { "im", "rad/s", offsetof(aqtg_mode, im) },
@@ -192,6 +197,14 @@ static int write_modes(aqtg_h5w *w, const char *group, const aqtg_modes *m, aqtg
 	if ((rc = aqtg_h5w_group_begin(w, group, e)) < 0 ||
 	    (rc = aqtg_h5w_attr_strings(w, NULL, "names", names, nm, e)) < 0)
 		goto done;
+	if (duration) {
+		size_t ls = aqtg_modes_least_stable(m), ld = aqtg_modes_least_damped(m);
+
+		if ((rc = aqtg_h5w_attr_int(w, ".", "least_stable", ls < nm ? (int)ls : -1, e)) < 0 ||
+		    (rc = aqtg_h5w_attr_int(w, ".", "least_damped", ld < nm ? (int)ld : -1, e)) < 0 ||
+		    (rc = aqtg_h5w_attr_double(w, ".", "duration", *duration, e)) < 0)
+			goto done;
+	}
 	for (size_t j = 0; j < sizeof f / sizeof f[0]; j++) {
 		for (size_t k = 0; k < nm; k++)
 			col[k] = *(const double *)((const char *)aqtg_modes_get(m, k) + f[j].off);
@@ -207,7 +220,7 @@ done:
 
 int aqtg_results_write_modes(aqtg_h5w *w, const aqtg_modes *m, aqtg_err *e)
 {
-	return write_modes(w, "modes", m, e);
+	return write_modes(w, "modes", m, NULL, e);
 }
 
 static int write_case(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
@@ -246,7 +259,7 @@ static int write_case(aqtg_h5w *w, const aqtg_case_result *c, aqtg_err *e)
 	if (c->modes)
 		TRY(aqtg_results_write_modes(w, c->modes, e));
 	if (c->cl_modes)
-		TRY(write_modes(w, "closed_loop_modes", c->cl_modes, e));
+		TRY(write_modes(w, "closed_loop_modes", c->cl_modes, &c->duration, e));
 	if (c->rec && c->gains)
 		TRY(write_gains(w, c, e));
 	if (c->rec && aqtg_rec_length(c->rec)) {

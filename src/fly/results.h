@@ -50,6 +50,7 @@ typedef struct aqtg_case_result {
 	const aqtg_modes *modes;  /* of the linear model at the trim; NULL for none */
 	const aqtg_modes *cl_modes;  /* of the aircraft with the loops engaged at the start,
 	                              * linearised there; NULL for none */
+	double duration;          /* s, the case's duration in the plan */
 	const aqtg_gains *gains;  /* of the loops; those the case flew are kept; NULL: none */
 	const char *objective;    /* texts of the plan for the report; NULL to leave out */
 	const char *procedure;

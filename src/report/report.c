@@ -354,24 +354,6 @@ static void case_facts(aqtg_report *r, const report_case *c)
 #define GAIN_COLS 7
 #define MAX_CASE_LOOPS 16
 
-/* Of a closed loop's modes, the least stable, with the largest real part
- * (the position and heading integrators, which no loop of a QTG case
- * holds, left out), and the least damped oscillation; md->n for none. */
-static void cl_summary(const report_modes *md, size_t *big, size_t *osc)
-{
-	*big = *osc = md->n;
-	for (size_t m = 0; m < md->n; m++) {
-		const char *k = md->kind.v[m];
-
-		if (strcmp(k, "position") && strcmp(k, "heading") &&
-		    (*big == md->n || md->v[REPORT_MODE_RE][m] > md->v[REPORT_MODE_RE][*big]))
-			*big = m;
-		if (!isnan(md->v[REPORT_MODE_PERIOD][m]) &&
-		    (*osc == md->n || md->v[REPORT_MODE_ZETA][m] < md->v[REPORT_MODE_ZETA][*osc]))
-			*osc = m;
-	}
-}
-
 /* Loops and their gains, in the gains file's units, with their source. */
 static void gains_table(aqtg_report *r, const report_gain *const *g, size_t n, const char *caption)
 {
@@ -417,15 +399,16 @@ static void case_closed_loop(aqtg_report *r, const report_case *c)
 	size_t big, osc;
 	double re, tdbl;
 
-	cl_summary(md, &big, &osc);
-	if (big == md->n)
+	if (md->least_stable < 0)
 		return;
+	big = (size_t)md->least_stable;
+	osc = md->least_damped < 0 ? md->n : (size_t)md->least_damped;
 	re = md->v[REPORT_MODE_RE][big];
 	tdbl = md->v[REPORT_MODE_T_DOUBLE][big];
 	fmt(sig, sizeof sig, re, 3);
 	/* a growth slower than the case itself (the altitude mode of the
 	 * density gradient) is no divergence of the loops within it */
-	verdict = !(re > 0) ? "are stable" : tdbl > c->t_end ? "grow, but double only after the "
+	verdict = !(re > 0) ? "are stable" : tdbl >= md->duration ? "grow, but double only after the "
 								 "end of the case"
 							      : "diverge within the case";
 	if (re > 0) {
@@ -1025,7 +1008,8 @@ done:
 	aqtg_free(buf);
 }
 
-/* Per case that flies loops, the closed loop at its start (cl_summary). */
+/* Per case that flies loops, the closed loop at its start: its least
+ * stable mode and its least damped oscillation, as aqtg run chose them. */
 #define CL_COLS 7
 
 static void closed_loop_table(aqtg_report *r)
@@ -1048,9 +1032,10 @@ static void closed_loop_table(aqtg_report *r)
 		const char **row = cells + n * CL_COLS;
 		size_t big, osc;
 
-		cl_summary(md, &big, &osc);
-		if (big == md->n)
+		if (md->least_stable < 0)
 			continue;
+		big = (size_t)md->least_stable;
+		osc = md->least_damped < 0 ? md->n : (size_t)md->least_damped;
 		row[0] = r->c[i].id;
 		row[1] = md->kind.v[big];
 		row[2] = fmt(buf[4 * n], sizeof buf[0], md->v[REPORT_MODE_RE][big], 3);
@@ -1068,8 +1053,8 @@ static void closed_loop_table(aqtg_report *r)
 			   "together at its trim (the whole closed loop, every loop and the coupling "
 			   "between them): the least stable mode, with its real part σ and, when "
 			   "it grows, the time T2 to double; and the least damped oscillation, "
-			   "which may be a loop's own.  The position and heading integrators, which "
-			   "no case holds, are left out; every mode is in the results file "
+			   "which may be a loop's own.  The neutral position integrators, and the "
+			   "heading where no loop holds it, are left out; every mode is in the results file "
 			   "(closed_loop_modes).");
 	aqtg_tex_raw(r->t, "{\\footnotesize\n");
 	aqtg_tex_table(r->t, "The closed loop at the start of each case that flies loops", NULL,
@@ -1126,7 +1111,7 @@ static void appendix(aqtg_report *r)
 			   "and the time to half amplitude of a stable mode or to double amplitude "
 			   "of an unstable one; a dash where a number does not apply.  The "
 			   "heading, altitude and position integrators and the engine and "
-			   "controller roots are in the results file, not here.");
+			   "controller roots are in the results file, not in this table.");
 	modes_table(r);
 	closed_loop_table(r);
 	heading(r->t, "Appendix C: the controller gains");

@@ -19,6 +19,11 @@ typedef struct report_modes {
 	aqtg_h5_names kind;
 	double *v[REPORT_NMODE];
 	size_t n;
+	/* a closed loop's (aqtg-results(5)): the least stable mode and the
+	 * least damped oscillation as aqtg run chose them (-1: none, or a file
+	 * without them), and the case's duration (s) */
+	long long least_stable, least_damped;
+	double duration;
 } report_modes;
 
 /* A trim vector with its names; n = 0 when the case did not trim. */
@@ -53,7 +58,6 @@ typedef struct report_case {
 	report_modes modes;             /* of the linear model at the trim */
 	report_modes cl_modes;          /* of the closed loop at the start */
 	int flown;                      /* it has a time history */
-	double t_end;                   /* s, the time it was flown to; NAN: not flown */
 	char path[300];                 /* "/<id>" */
 	char stem[16], fig[32], ctl_fig[32];   /* "caseNN", its figures' names */
 } report_case;

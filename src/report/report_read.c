@@ -148,6 +148,8 @@ static int read_modes(aqtg_h5r *h, const report_case *c, const char *group, repo
 	char p[340];
 	int rc;
 
+	md->least_stable = md->least_damped = -1;
+	md->duration = NAN;
 	snprintf(p, sizeof p, "%s/%s", c->path, group);
 	if (!aqtg_report_exists(h, p))
 		return 0;
@@ -162,6 +164,21 @@ static int read_modes(aqtg_h5r *h, const report_case *c, const char *group, repo
 					  md->kind.n);
 	}
 	md->n = md->kind.n;
+	if (strcmp(group, "closed_loop_modes"))
+		return 0;
+	snprintf(p, sizeof p, "%s/%s", c->path, group);
+	if (aqtg_h5r_attr_int(h, p, "least_stable", &md->least_stable, e) < 0 ||
+	    aqtg_h5r_attr_int(h, p, "least_damped", &md->least_damped, e) < 0 ||
+	    aqtg_h5r_attr_double(h, p, "duration", &md->duration, e) < 0) {
+		/* a file of an older aqtg, which did not choose */
+		md->least_stable = md->least_damped = -1;
+		return 0;
+	}
+	if (md->least_stable < -1 || md->least_stable >= (long long)md->n ||
+	    md->least_damped < -1 || md->least_damped >= (long long)md->n)
+		return aqtg_error(e, AQTG_EINPUT, "%s: least_stable %lld or least_damped %lld is "
+				  "not one of its %zu modes", p, md->least_stable, md->least_damped,
+				  md->n);
 	return 0;
 }
 
@@ -277,15 +294,6 @@ static int read_case(aqtg_h5r *h, report_case *c, const char *id, size_t k, aqtg
 	}
 	snprintf(p, sizeof p, "%s/time", c->path);
 	c->flown = aqtg_report_exists(h, p);
-	c->t_end = NAN;
-	if (c->flown) {
-		aqtg_h5_series t;
-
-		TRY(aqtg_h5r_series(h, p, &t, e));
-		if (t.n)
-			c->t_end = t.v[t.n - 1];
-		aqtg_h5_series_release(&t);
-	}
 	TRY(read_modes(h, c, "modes", &c->modes, e));
 	TRY(read_modes(h, c, "closed_loop_modes", &c->cl_modes, e));
 	TRY(read_loops(h, c, e));

@@ -524,6 +524,33 @@ const aqtg_mode *aqtg_modes_find(const aqtg_modes *m, aqtg_mode_kind kind)
 	return NULL;
 }
 
+size_t aqtg_modes_least_stable(const aqtg_modes *m)
+{
+	size_t best = m->count;
+
+	for (size_t k = 0; k < m->count; k++) {
+		const aqtg_mode *d = &m->slots[k].pub;
+
+		if ((d->kind == AQTG_MODE_POSITION || d->kind == AQTG_MODE_HEADING) &&
+		    fabs(d->re) < AQTG_MODES_NEUTRAL)
+			continue;
+		if (best == m->count || d->re > m->slots[best].pub.re)
+			best = k;
+	}
+	return best;
+}
+
+size_t aqtg_modes_least_damped(const aqtg_modes *m)
+{
+	size_t best = m->count;
+
+	for (size_t k = 0; k < m->count; k++)
+		if (m->slots[k].pub.oscillatory &&
+		    (best == m->count || m->slots[k].pub.zeta < m->slots[best].pub.zeta))
+			best = k;
+	return best;
+}
+
 int aqtg_modes_vector(const aqtg_modes *m, size_t k, double *re, double *im,
 		      aqtg_err *err)
 {

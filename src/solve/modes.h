@@ -98,6 +98,16 @@ const aqtg_mode *aqtg_modes_get(const aqtg_modes *m, size_t k);
 /* The first (slowest) mode of that kind, or NULL. */
 const aqtg_mode *aqtg_modes_find(const aqtg_modes *m, aqtg_mode_kind kind);
 
+/* The least stable mode, with the largest real part, leaving out the
+ * neutral integrators (position, and the heading where nothing holds it:
+ * |re| below AQTG_MODES_NEUTRAL, a time constant of days, which the weak
+ * coupling of latitude into gravity gives them); and the least damped
+ * oscillation.  Their index for aqtg_modes_get, or aqtg_modes_count(m)
+ * when there is none. */
+#define AQTG_MODES_NEUTRAL 1e-6   /* 1/s */
+size_t aqtg_modes_least_stable(const aqtg_modes *m);
+size_t aqtg_modes_least_damped(const aqtg_modes *m);
+
 /* The eigenvector of mode k, n values each in re and im (im may be NULL;
  * zero for a real mode), in the units of the states, normalised so that
  * the largest scaled component (the dominant state) is 1 + 0i: the phase

@@ -76,7 +76,7 @@ check "a missing shard: exit 2" [ "$rc" -eq 2 ]
 "$AQTG" -q linearize "$top_srcdir/aircraft/pa34" cruise -o "$tmp/lin.h5" >/dev/null 2>&1
 run_aqtg merge "$tmp/d.h5" "$tmp/s/small.shard-1-of-2.h5" "$tmp/lin.h5"
 check "an HDF5 file that is not a results file: exit 2, nothing written" \
-	[ "$rc" -eq 2 ] && [ ! -e "$tmp/d.h5" ]
+	eval '[ "$rc" -eq 2 ] && [ ! -e "$tmp/d.h5" ]'
 case "$out" in *"lin.h5 is not an aqtg results file"*) ok "and says so" ;; *) not_ok "not results: $out" ;; esac
 run_aqtg merge "$tmp/d.h5"
 check "no shard: exit 2" [ "$rc" -eq 2 ]

@@ -72,15 +72,18 @@ cases:
 EOF
 run_aqtg run "$tmp/wrong.yaml" -o "$tmp/w"
 check "a loop of the wrong sign flies: exit 0" [ "$rc" -eq 0 ]
-case "$out" in *"warning: with its loops closed the aircraft is unstable at the start: "*"doubles in"*)
+case "$out" in *"aqtg run: warning: hold: with its loops closed the aircraft is unstable at the start: spiral, "*"doubles in"*"within the case's 10 s"*)
 	ok "and the run warns that the closed loop is unstable" ;;
 	*) not_ok "no warning of the unstable loop"; echo "$out" | sed 's/^/# /' ;; esac
 run_aqtg report "$tmp/w/wrong.h5" -o "$tmp/w/report"
 check "  and its report says the loops diverge within the case" \
 	grep -q "these loops diverge within the case" "$tmp/w/report/wrong.tex"
+run_aqtg -q run "$tmp/wrong.yaml" -o "$tmp/w" --force
+case "$out" in *"aqtg run: warning: hold: with its loops closed"*) ok "  said with -q too" ;;
+	*) not_ok "-q hides the warning" ;; esac
 run_aqtg run "$small" -o "$tmp/a2"
-case "$out" in *"warning: with its loops closed"*) not_ok "a warning for the shipped gains" ;;
-	*) ok "no such warning with the shipped gains" ;; esac
+check "no such warning with the shipped gains" eval \
+	'[ "$rc" -eq 0 ] && [ -s "$tmp/a2/small.h5" ] && ! echo "$out" | grep -q "with its loops closed the aircraft is unstable"'
 
 if [ -n "${PYTHON:-}" ] && "$PYTHON" -c 'import h5py' 2>/dev/null; then
 	"$PYTHON" - "$tmp/w/wrong.h5" <<'PY' && ok "the unstable closed loop's root is in the results: sigma > 0 (h5py)" || not_ok "closed_loop_modes of the wrong loop"

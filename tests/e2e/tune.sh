@@ -180,7 +180,7 @@ check "  said so" eval 'echo "$out" | grep -q "loop gamma_column does not hold i
 # loop at its trim, do not diverge within the case (aqtg run would warn).
 for plan in ftd-level5 qtg-c172-vrdr; do
 	run_aqtg run "$top_srcdir/testplans/$plan.yaml" -o "$tmp/plans"
-	n=$(echo "$out" | grep -c "warning: with its loops closed")
+	n=$(echo "$out" | grep -c "with its loops closed the aircraft is unstable")
 	check "$plan: every case's loops stable together on the linear closed loop ($n warnings)" \
 		eval '[ "$rc" -le 1 ] && [ "$n" -eq 0 ] && [ -s "$tmp/plans/$plan.h5" ]'
 done

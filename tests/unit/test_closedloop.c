@@ -566,6 +566,40 @@ static void test_modes(void)
 	}
 	aqtg_closedloop_destroy(cl);
 	aqtg_modes_destroy(cm);
+	aqtg_modes_destroy(tm);
+	aqtg_tune_plant_release(&q);
+	cl = NULL;
+	cm = tm = NULL;
+	/* A proportional loop: its integral term is driven by nothing and its
+	 * filter read by nothing, so the closed loop has the aircraft's states
+	 * alone; the analytic closure keeps both, at -1 and -1/tf. */
+	{
+		static const char text[] = "kind: gains\nloops:\n  phi_wheel:\n    error_unit: rad\n"
+					   "    kp: 2\n    ki: 0\n    kd: 0\n";
+		aqtg_ydoc *doc = NULL;
+		aqtg_gains *g = NULL;
+
+		if (aqtg_ydoc_load_string(&doc, "p.yaml", text, strlen(text), &e) < 0 ||
+		    aqtg_gains_from_yaml(aqtg_ydoc_root(doc), &g, &e) < 0 ||
+		    aqtg_closedloop_create(w.m, w.c, g, &(aqtg_trim_point){ w.x, w.u, w.y }, loops, 1,
+					   NULL, &cl, &e) < 0 || aqtg_closedloop_initial(cl, y0, &e) < 0 ||
+		    aqtg_closedloop_modes(cl, y0, &cm, &e) < 0 ||
+		    aqtg_tune_close(&p, aqtg_closedloop_loop_pid(cl, 0), NULL, 0, &q, &e) < 0 ||
+		    !(tm = aqtg_modes_create(q.n, &e)) || aqtg_modes_run(tm, q.A, &e) < 0) {
+			tap_ok(0, "modes with a proportional bank loop: %s", e.msg);
+		} else {
+			na = eigen_list(cm, a, 128);
+			nb = eigen_list(tm, b, 128);
+			tap_ok(na == nx, "P loop: %zu eigenvalues, the aircraft's states only (%zu)", na,
+			       nx);
+			tap_ok(eigen_gap(a, na, b, nb) < 1e-5,
+			       "  each one of the analytic closure's (gap %.1e)", eigen_gap(a, na, b, nb));
+		}
+		aqtg_gains_destroy(g);
+		aqtg_ydoc_destroy(doc);
+	}
+	aqtg_closedloop_destroy(cl);
+	aqtg_modes_destroy(cm);
 	aqtg_modes_destroy(om);
 	aqtg_modes_destroy(tm);
 	aqtg_tune_plant_release(&p);

@@ -365,6 +365,13 @@ static void test_navion_full(void)
 		tap_ok(d->lon_share > 0.99, "  short period: longitudinal share %.6f", d->lon_share);
 	tap_ok(worst_residual(m, A, N) < 1e-12, "  |A v - lambda v| / |v| < 1e-12 for every mode (%.2g)",
 	       worst_residual(m, A, N));
+	/* The neutral heading is no instability; the altitude at 0 is the
+	 * least stable of the rest (the spiral is at -0.0088), and the phugoid
+	 * (zeta 0.017/0.214 = 0.08) is less damped than the Dutch roll (0.20). */
+	d = aqtg_modes_get(m, aqtg_modes_least_stable(m));
+	tap_ok(d && d->kind == AQTG_MODE_ALTITUDE, "  least stable: the altitude, not the neutral heading");
+	d = aqtg_modes_get(m, aqtg_modes_least_damped(m));
+	tap_ok(d && d->kind == AQTG_MODE_PHUGOID, "  least damped: the phugoid");
 	d = aqtg_modes_get(m, 0);
 	aqtg_modes_vector(m, 0, re, NULL, &err);
 	tap_ok(re[d->dominant] == 1.0, "  eigenvectors are normalised on their dominant state");
