@@ -198,6 +198,10 @@ static void print_case(const aqtg_cmp_case *c)
 	if (c->end_changed || (c->end_a != c->end_b && !isnan(c->end_a)))
 		printf("  flown to %.4f s in A, %.4f s in B%s\n", c->end_a, c->end_b,
 		       c->end_changed ? "  BEYOND" : "");
+	if (c->stability_changed)
+		printf("  closed loop at the start: %s in A (sigma %+.3g 1/s), %s in B (sigma %+.3g "
+		       "1/s)  BEYOND\n", c->cl_diverges_a ? "diverges within the case" : "holds",
+		       c->cl_re_a, c->cl_diverges_b ? "diverges within the case" : "holds", c->cl_re_b);
 	print_quantities(c, w);
 	print_signals(c, w);
 	print_events(c);
@@ -270,6 +274,12 @@ static void json_case(FILE *f, const aqtg_cmp_case *c)
 	json_str(f, "verdict_b", c->verdict_b, 0);
 	json_num(f, "end_a", c->end_a);
 	json_num(f, "end_b", c->end_b);
+	json_num(f, "closed_loop_re_a", c->cl_re_a);
+	json_num(f, "closed_loop_re_b", c->cl_re_b);
+	json_key(f, "closed_loop_diverges_a", 0);
+	fputs(c->cl_diverges_a ? "true" : "false", f);
+	json_key(f, "closed_loop_diverges_b", 0);
+	fputs(c->cl_diverges_b ? "true" : "false", f);
 	json_str(f, "worst_signal", c->worst != (size_t)-1 ? c->sig[c->worst].name : NULL, 0);
 	json_key(f, "quantities", 0);
 	fputs("[", f);

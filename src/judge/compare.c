@@ -723,6 +723,47 @@ done:
 	return rc;
 }
 
+/* The least stable mode of the case's closed loop as aqtg run chose it:
+ * its real part, and whether it doubles within the case's duration. */
+static int closed_loop(side *s, const char *group, double *re, int *diverges, aqtg_err *e)
+{
+	char p[4096];
+	aqtg_h5_series vre, vtd;
+	long long ls;
+	double dur;
+	int rc;
+
+	*re = NAN;
+	*diverges = 0;
+	snprintf(p, sizeof p, "%s/closed_loop_modes", group);
+	TRY(aqtg_h5r_exists(s->r, p, e));
+	if (rc == 0)
+		return 0;
+	TRY(has_attr(s, p, "least_stable", e));
+	if (rc == 0)
+		return 0;
+	TRY(aqtg_h5r_attr_int(s->r, p, "least_stable", &ls, e));
+	TRY(aqtg_h5r_attr_double(s->r, p, "duration", &dur, e));
+	if (ls < 0)
+		return 0;
+	memset(&vtd, 0, sizeof vtd);
+	snprintf(p, sizeof p, "%s/closed_loop_modes/re", group);
+	TRY(aqtg_h5r_series(s->r, p, &vre, e));
+	snprintf(p, sizeof p, "%s/closed_loop_modes/t_double", group);
+	if ((rc = aqtg_h5r_series(s->r, p, &vtd, e)) == 0) {
+		if ((size_t)ls >= vre.n || (size_t)ls >= vtd.n) {
+			rc = aqtg_error(e, AQTG_EINPUT, "%s: %s: least_stable %lld is not one of its "
+					"%zu modes", s->path, p, ls, vre.n);
+		} else {
+			*re = vre.v[ls];
+			*diverges = vtd.v[ls] < dur;
+		}
+	}
+	aqtg_h5_series_release(&vre);
+	aqtg_h5_series_release(&vtd);
+	return rc;
+}
+
 static int case_attrs(side *s, const char *group, char **status, char **verdict, aqtg_err *e)
 {
 	int rc;
@@ -743,7 +784,8 @@ static void judge_case(aqtg_cmp_case *c)
 		c->end_changed = 1;
 	else if (c->end_a != c->end_b && !isnan(c->end_a))
 		l = AQTG_CMP_WITHIN;
-	if (c->status_changed || c->verdict_changed || c->end_changed)
+	c->stability_changed = c->cl_diverges_a != c->cl_diverges_b;
+	if (c->status_changed || c->verdict_changed || c->end_changed || c->stability_changed)
 		l = AQTG_CMP_BEYOND;
 	c->worst = NONE;
 	for (size_t i = 0; i < c->nsig; i++) {
@@ -778,6 +820,8 @@ static int compare_case(side *a, side *b, aqtg_cmp_opts *o, aqtg_cmp_case *c, aq
 	snprintf(p.pb, sizeof p.pb, "/%s", c->id);
 	TRY(case_attrs(a, p.pa, &c->status_a, &c->verdict_a, e));
 	TRY(case_attrs(b, p.pb, &c->status_b, &c->verdict_b, e));
+	TRY(closed_loop(a, p.pa, &c->cl_re_a, &c->cl_diverges_a, e));
+	TRY(closed_loop(b, p.pb, &c->cl_re_b, &c->cl_diverges_b, e));
 	TRY(compare_quantities(&p, c, e));
 	TRY(compare_signals(&p, c, e));
 	TRY(compare_events(&p, c, e));
@@ -798,6 +842,7 @@ static int one_side_case(side *s, aqtg_cmp_where w, aqtg_cmp_case *c, aqtg_err *
 	c->level = AQTG_CMP_BEYOND;
 	c->worst = NONE;
 	c->end_a = c->end_b = NAN;
+	c->cl_re_a = c->cl_re_b = NAN;
 	if (w == AQTG_CMP_ONLY_A) {
 		c->status_a = status;
 		c->verdict_a = verdict;

@@ -129,7 +129,13 @@ typedef struct aqtg_cmp_case {
 	aqtg_cmp_event *ev;
 	size_t nev;
 	aqtg_cmp_level level;
-	int status_changed, verdict_changed, end_changed;
+	/* The closed loop at the start (aqtg-results(5), closed_loop_modes):
+	 * the real part of its least stable mode (1/s; NAN where the file keeps
+	 * none) and whether that mode doubles within the case.  A flight from
+	 * the exact trim may not show a loop that diverges: this does. */
+	double cl_re_a, cl_re_b;
+	int cl_diverges_a, cl_diverges_b;
+	int status_changed, verdict_changed, end_changed, stability_changed;
 	size_t worst;                  /* the common signal of the largest ratio, or (size_t)-1 */
 	size_t nsig_beyond, nsig_within, nq_beyond, nq_within, nev_beyond;
 } aqtg_cmp_case;

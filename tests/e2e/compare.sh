@@ -116,6 +116,38 @@ check "--tol of nothing in either file: exit 2" \
 	eval '[ "$rc" -eq 2 ] && echo "$out" | grep -q "named .nosuch."'
 run_aqtg compare "$A" "$B" --tol phi
 check "--tol without a value: exit 2" [ "$rc" -eq 2 ]
+# A bank loop of the wrong sign, flown from the exact trim, records what the
+# right one does (nothing disturbs either); the closed loop tells them apart.
+cat > "$tmp/wrong-gains.yaml" <<EOF
+kind: gains
+loops:
+  phi_wheel: {kp: -2, ki: 0, kd: 0, error_unit: rad, source: "the wrong sign, on purpose"}
+EOF
+for k in right wrong; do
+	{
+		echo "kind: testplan"
+		echo "name: hold"
+		echo "title: wings held by the bank loop"
+		echo "aircraft: $top_srcdir/aircraft/pa34"
+		echo "controllers: $top_srcdir/testplans/controllers.yaml"
+		echo "trim_kinds: $top_srcdir/testplans/trim-kinds.yaml"
+		[ "$k" = wrong ] && echo "gains: $tmp/wrong-gains.yaml"
+		echo "cases:"
+		echo "  - {id: hold, title: wings held, condition: cruise, duration: 10 s, loops: [phi_wheel]}"
+	} > "$tmp/$k.yaml"
+	"$AQTG" -q run "$tmp/$k.yaml" -o "$tmp/$k" >/dev/null 2>&1
+done
+run_aqtg compare "$tmp/right/hold.h5" "$tmp/wrong/hold.h5"
+check "a loop that diverges, in signals that barely differ: exit 1" [ "$rc" -eq 1 ]
+case "$out" in *"closed loop at the start: holds in A"*"diverges within the case in B"*"BEYOND"*)
+	ok "  and the closed loop is named as the difference" ;;
+	*) not_ok "closed loop not compared"; echo "$out" | sed 's/^/# /' ;; esac
+run_aqtg compare "$tmp/right/hold.h5" "$tmp/wrong/hold.h5" --json
+check "  --json: closed_loop_diverges_a false, _b true" \
+	eval 'echo "$out" | grep -q "\"closed_loop_diverges_a\": false, \"closed_loop_diverges_b\": true"'
+run_aqtg compare "$tmp/right/hold.h5" "$tmp/right/hold.h5"
+check "  the right loop against itself: exit 0" [ "$rc" -eq 0 ]
+
 run_aqtg compare "$A"
 check "one file: exit 2" [ "$rc" -eq 2 ]
 run_aqtg compare --help
