@@ -171,6 +171,17 @@ static void uncaptioned(aqtg_tex *t)
 	aqtg_tex_raw(t, "\\addtocounter{table}{-1}\n");
 }
 
+/* A table in small type; one without a caption takes no number. */
+static void small_table(aqtg_report *r, const char *caption, const aqtg_tex_col *cols,
+			size_t ncols, const char *const *cells, size_t n)
+{
+	aqtg_tex_raw(r->t, "{\\footnotesize\n");
+	aqtg_tex_table(r->t, caption, NULL, cols, ncols, cells, n);
+	aqtg_tex_raw(r->t, "}\n");
+	if (!caption)
+		uncaptioned(r->t);
+}
+
 static void subheading(aqtg_tex *t, const char *title)
 {
 	aqtg_tex_raw(t, "\n\\subsection*{");
@@ -210,11 +221,7 @@ static void files_table(aqtg_report *r, const char *caption)
 		cells[2 * i] = r->files.v[i];
 		cells[2 * i + 1] = i < r->sha.n ? r->sha.v[i] : NULL;
 	}
-	aqtg_tex_raw(r->t, "{\\footnotesize\n");
-	aqtg_tex_table(r->t, caption, NULL, cols, 2, cells, n);
-	aqtg_tex_raw(r->t, "}\n");
-	if (!caption)
-		uncaptioned(r->t);
+	small_table(r, caption, cols, 2, cells, n);
 	aqtg_free(cells);
 }
 
@@ -380,14 +387,21 @@ static void gains_table(aqtg_report *r, const report_gain *const *g, size_t n, c
 		row[5] = g[i]->command_unit;
 		row[6] = g[i]->source && g[i]->source[0] ? g[i]->source : "not stated";
 	}
-	aqtg_tex_raw(r->t, "{\\footnotesize\n");
-	aqtg_tex_table(r->t, caption, NULL, cols, GAIN_COLS, cells, n);
-	aqtg_tex_raw(r->t, "}\n");
-	if (!caption)
-		uncaptioned(r->t);
+	small_table(r, caption, cols, GAIN_COLS, cells, n);
 done:
 	aqtg_free(cells);
 	aqtg_free(buf);
+}
+
+/* The closed loop's least stable mode (*big) and least damped oscillation
+ * (*osc, md->n for none) as aqtg run chose them; 0 when it chose none. */
+static int cl_pick(const report_modes *md, size_t *big, size_t *osc)
+{
+	if (md->least_stable < 0)
+		return 0;
+	*big = (size_t)md->least_stable;
+	*osc = md->least_damped < 0 ? md->n : (size_t)md->least_damped;
+	return 1;
 }
 
 /* What the closed loop at the start does, for the case's page. */
@@ -399,10 +413,8 @@ static void case_closed_loop(aqtg_report *r, const report_case *c)
 	size_t big, osc;
 	double re, tdbl;
 
-	if (md->least_stable < 0)
+	if (!cl_pick(md, &big, &osc))
 		return;
-	big = (size_t)md->least_stable;
-	osc = md->least_damped < 0 ? md->n : (size_t)md->least_damped;
 	re = md->v[REPORT_MODE_RE][big];
 	tdbl = md->v[REPORT_MODE_T_DOUBLE][big];
 	fmt(sig, sizeof sig, re, 3);
@@ -995,10 +1007,7 @@ static void modes_table(aqtg_report *r)
 			}
 	}
 	if (n) {
-		aqtg_tex_raw(r->t, "{\\footnotesize\n");
-		aqtg_tex_table(r->t, "Modes of the linear model at the trim", NULL, cols, MODE_COLS,
-			       cells, n);
-		aqtg_tex_raw(r->t, "}\n");
+		small_table(r, "Modes of the linear model at the trim", cols, MODE_COLS, cells, n);
 	} else {
 		aqtg_tex_paragraph(r->t, "The results file holds no linear modes (an older results "
 				   "file, or no case trimmed).");
@@ -1032,10 +1041,8 @@ static void closed_loop_table(aqtg_report *r)
 		const char **row = cells + n * CL_COLS;
 		size_t big, osc;
 
-		if (md->least_stable < 0)
+		if (!cl_pick(md, &big, &osc))
 			continue;
-		big = (size_t)md->least_stable;
-		osc = md->least_damped < 0 ? md->n : (size_t)md->least_damped;
 		row[0] = r->c[i].id;
 		row[1] = md->kind.v[big];
 		row[2] = fmt(buf[4 * n], sizeof buf[0], md->v[REPORT_MODE_RE][big], 3);
@@ -1056,10 +1063,8 @@ static void closed_loop_table(aqtg_report *r)
 			   "which may be a loop's own.  The neutral position integrators, and the "
 			   "heading where no loop holds it, are left out; every mode is in the results file "
 			   "(closed_loop_modes).");
-	aqtg_tex_raw(r->t, "{\\footnotesize\n");
-	aqtg_tex_table(r->t, "The closed loop at the start of each case that flies loops", NULL,
-		       cols, CL_COLS, cells, n);
-	aqtg_tex_raw(r->t, "}\n");
+	small_table(r, "The closed loop at the start of each case that flies loops", cols, CL_COLS,
+		    cells, n);
 done:
 	aqtg_free(cells);
 	aqtg_free(buf);

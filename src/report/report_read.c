@@ -164,9 +164,18 @@ static int read_modes(aqtg_h5r *h, const report_case *c, const char *group, repo
 					  md->kind.n);
 	}
 	md->n = md->kind.n;
-	if (strcmp(group, "closed_loop_modes"))
+	return 0;
+}
+
+/* Which of the closed loop's modes aqtg run judged by (least_stable,
+ * least_damped) and against what duration, if the file says. */
+static int read_choice(aqtg_h5r *h, const report_case *c, report_modes *md, aqtg_err *e)
+{
+	char p[340];
+
+	if (!md->n)
 		return 0;
-	snprintf(p, sizeof p, "%s/%s", c->path, group);
+	snprintf(p, sizeof p, "%s/closed_loop_modes", c->path);
 	if (aqtg_h5r_attr_int(h, p, "least_stable", &md->least_stable, e) < 0 ||
 	    aqtg_h5r_attr_int(h, p, "least_damped", &md->least_damped, e) < 0 ||
 	    aqtg_h5r_attr_double(h, p, "duration", &md->duration, e) < 0) {
@@ -296,6 +305,7 @@ static int read_case(aqtg_h5r *h, report_case *c, const char *id, size_t k, aqtg
 	c->flown = aqtg_report_exists(h, p);
 	TRY(read_modes(h, c, "modes", &c->modes, e));
 	TRY(read_modes(h, c, "closed_loop_modes", &c->cl_modes, e));
+	TRY(read_choice(h, c, &c->cl_modes, e));
 	TRY(read_loops(h, c, e));
 	return read_gains(h, c, e);
 }
