@@ -6,6 +6,7 @@
 
 #include "io/h5read.h"
 #include "io/units.h"
+#include "solve/modes.h"
 #include "util/mem.h"
 
 #define TRY(x) do { if ((rc = (x)) < 0) return rc; } while (0)
@@ -728,7 +729,8 @@ done:
 static int closed_loop(side *s, const char *group, double *re, int *diverges, aqtg_err *e)
 {
 	char p[4096];
-	aqtg_h5_series vre, vtd;
+	aqtg_h5_series vre;
+	aqtg_mode m;
 	long long ls;
 	double dur;
 	int rc;
@@ -746,21 +748,18 @@ static int closed_loop(side *s, const char *group, double *re, int *diverges, aq
 	TRY(aqtg_h5r_attr_double(s->r, p, "duration", &dur, e));
 	if (ls < 0)
 		return 0;
-	memset(&vtd, 0, sizeof vtd);
 	snprintf(p, sizeof p, "%s/closed_loop_modes/re", group);
 	TRY(aqtg_h5r_series(s->r, p, &vre, e));
-	snprintf(p, sizeof p, "%s/closed_loop_modes/t_double", group);
-	if ((rc = aqtg_h5r_series(s->r, p, &vtd, e)) == 0) {
-		if ((size_t)ls >= vre.n || (size_t)ls >= vtd.n) {
-			rc = aqtg_error(e, AQTG_EINPUT, "%s: %s: least_stable %lld is not one of its "
-					"%zu modes", s->path, p, ls, vre.n);
-		} else {
-			*re = vre.v[ls];
-			*diverges = vtd.v[ls] < dur;
-		}
+	if ((size_t)ls >= vre.n) {
+		rc = aqtg_error(e, AQTG_EINPUT, "%s: %s: least_stable %lld is not one of its %zu "
+				"modes", s->path, p, ls, vre.n);
+	} else {
+		/* the time to double from the root, as aqtg run had it */
+		aqtg_mode_from_eigenvalue(vre.v[ls], 0, &m);
+		*re = vre.v[ls];
+		*diverges = m.t_double < dur;
 	}
 	aqtg_h5_series_release(&vre);
-	aqtg_h5_series_release(&vtd);
 	return rc;
 }
 

@@ -145,6 +145,20 @@ case "$out" in *"closed loop at the start: holds in A"*"diverges within the case
 run_aqtg compare "$tmp/right/hold.h5" "$tmp/wrong/hold.h5" --json
 check "  --json: closed_loop_diverges_a false, _b true" \
 	eval 'echo "$out" | grep -q "\"closed_loop_diverges_a\": false, \"closed_loop_diverges_b\": true"'
+if [ -n "${PYTHON:-}" ] && "$PYTHON" -c 'import h5py' 2>/dev/null; then
+	echo "$out" > "$tmp/cl.json"
+	"$PYTHON" - "$tmp/cl.json" "$tmp/right/hold.h5" "$tmp/wrong/hold.h5" <<'PY' &&
+import json, sys, h5py
+c = json.load(open(sys.argv[1]))["cases"][0]
+for key, path in (("closed_loop_re_a", sys.argv[2]), ("closed_loop_re_b", sys.argv[3])):
+    m = h5py.File(path)["hold/closed_loop_modes"]
+    want = m["re"][int(m.attrs["least_stable"])]
+    assert abs(c[key] - want) <= 1e-9 * abs(want), (key, c[key], want)
+assert c["closed_loop_re_b"] > 0.1
+PY
+		ok "  closed_loop_re_a and _b: the least stable roots of the two files (h5py)" ||
+		not_ok "closed_loop_re_a/_b differ from the results files"
+fi
 run_aqtg compare "$tmp/right/hold.h5" "$tmp/right/hold.h5"
 check "  the right loop against itself: exit 0" [ "$rc" -eq 0 ]
 

@@ -506,6 +506,37 @@ static double eigen_gap(const double *a, size_t na, const double *b, size_t nb)
 	return worst;
 }
 
+/* The eigenvalues of the bank loop under gains g two ways: the closed loop
+ * linearised whole (aqtg_closedloop_modes) into a, and the loop closed
+ * analytically on the plant p from the wheel to phi (aqtg_tune_close) into
+ * b.  0, or -1 with e. */
+static int bank_loop_both_ways(world *w, const aqtg_gains *g, const aqtg_tune_plant *p,
+			       double *a, size_t *na, double *b, size_t *nb, aqtg_err *e)
+{
+	static const char *const loops[] = { "phi_wheel" };
+	aqtg_closedloop *cl = NULL;
+	aqtg_modes *cm = NULL, *tm = NULL;
+	aqtg_tune_plant q;
+	double y0[128];
+	int rc = -1;
+
+	memset(&q, 0, sizeof q);
+	if (aqtg_closedloop_create(w->m, w->c, g, &(aqtg_trim_point){ w->x, w->u, w->y }, loops, 1,
+				   NULL, &cl, e) == 0 && aqtg_closedloop_initial(cl, y0, e) == 0 &&
+	    aqtg_closedloop_modes(cl, y0, &cm, e) == 0 &&
+	    aqtg_tune_close(p, aqtg_closedloop_loop_pid(cl, 0), NULL, 0, &q, e) == 0 &&
+	    (tm = aqtg_modes_create(q.n, e)) && aqtg_modes_run(tm, q.A, e) == 0) {
+		*na = eigen_list(cm, a, 128);
+		*nb = eigen_list(tm, b, 128);
+		rc = 0;
+	}
+	aqtg_closedloop_destroy(cl);
+	aqtg_modes_destroy(cm);
+	aqtg_modes_destroy(tm);
+	aqtg_tune_plant_release(&q);
+	return rc;
+}
+
 /* The closed loop's modes against two independent constructions: with no
  * loop, the aircraft's own (aqtg_linear_modes); with the bank loop, the
  * loop closed analytically on the linear model (aqtg_tune_close, the state
@@ -513,11 +544,17 @@ static double eigen_gap(const double *a, size_t na, const double *b, size_t nb)
  * the whole closed-loop ODE must reproduce. */
 static void test_modes(void)
 {
-	static const char *const loops[] = { "phi_wheel" };
+	/* A proportional loop: its integral term is driven by nothing and its
+	 * filter read by nothing, so the closed loop has the aircraft's states
+	 * alone; the analytic closure keeps both, at -1 and -1/tf. */
+	static const char ptext[] = "kind: gains\nloops:\n  phi_wheel:\n    error_unit: rad\n"
+				    "    kp: 2\n    ki: 0\n    kd: 0\n";
 	aqtg_closedloop *cl = NULL;
-	aqtg_modes *cm = NULL, *om = NULL, *tm = NULL;
+	aqtg_modes *cm = NULL, *om = NULL;
+	aqtg_ydoc *doc = NULL;
+	aqtg_gains *pg = NULL;
 	aqtg_tune_lin L;
-	aqtg_tune_plant p, q;
+	aqtg_tune_plant p;
 	world w;
 	aqtg_err e;
 	double y0[128], a[256], b[256];
@@ -525,7 +562,6 @@ static void test_modes(void)
 
 	memset(&L, 0, sizeof L);
 	memset(&p, 0, sizeof p);
-	memset(&q, 0, sizeof q);
 	if (world_load(&w, "pa34", 120 * KT, &e) < 0) {
 		tap_ok(0, "modes: the PA-34 loads and trims: %s", e.msg);
 		return;
@@ -543,67 +579,32 @@ static void test_modes(void)
 		tap_ok(eigen_gap(a, na, b, nb) < 1e-9, "  the aircraft's own modes (gap %.1e)",
 		       eigen_gap(a, na, b, nb));
 	}
-	aqtg_closedloop_destroy(cl);
-	aqtg_modes_destroy(cm);
-	cl = NULL;
-	cm = NULL;
-	if (aqtg_closedloop_create(w.m, w.c, w.g, &(aqtg_trim_point){ w.x, w.u, w.y }, loops, 1,
-				   NULL, &cl, &e) < 0 || aqtg_closedloop_initial(cl, y0, &e) < 0 ||
-	    aqtg_closedloop_modes(cl, y0, &cm, &e) < 0 ||
-	    aqtg_tune_lin_run(&L, w.m, w.x, w.u, &e) < 0 ||
+	if (aqtg_tune_lin_run(&L, w.m, w.x, w.u, &e) < 0 ||
 	    aqtg_tune_lin_plant(&L, "wheel", "phi", &p, &e) < 0 ||
-	    aqtg_tune_close(&p, aqtg_closedloop_loop_pid(cl, 0), NULL, 0, &q, &e) < 0 ||
-	    !(tm = aqtg_modes_create(q.n, &e)) || aqtg_modes_run(tm, q.A, &e) < 0) {
+	    bank_loop_both_ways(&w, w.g, &p, a, &na, b, &nb, &e) < 0) {
 		tap_ok(0, "modes with the bank loop: %s", e.msg);
 	} else {
-		na = eigen_list(cm, a, 128);
-		nb = eigen_list(tm, b, 128);
 		tap_ok(na == nx + 2 && nb == nx + 2,
 		       "bank loop: %zu eigenvalues, the states and the PID's two (%zu)", na, nx + 2);
 		tap_ok(eigen_gap(a, na, b, nb) < 1e-5 && eigen_gap(b, nb, a, na) < 1e-5,
 		       "  those of the loop closed analytically on the linear model (gap %.1e)",
 		       fmax(eigen_gap(a, na, b, nb), eigen_gap(b, nb, a, na)));
 	}
-	aqtg_closedloop_destroy(cl);
-	aqtg_modes_destroy(cm);
-	aqtg_modes_destroy(tm);
-	aqtg_tune_plant_release(&q);
-	cl = NULL;
-	cm = tm = NULL;
-	/* A proportional loop: its integral term is driven by nothing and its
-	 * filter read by nothing, so the closed loop has the aircraft's states
-	 * alone; the analytic closure keeps both, at -1 and -1/tf. */
-	{
-		static const char text[] = "kind: gains\nloops:\n  phi_wheel:\n    error_unit: rad\n"
-					   "    kp: 2\n    ki: 0\n    kd: 0\n";
-		aqtg_ydoc *doc = NULL;
-		aqtg_gains *g = NULL;
-
-		if (aqtg_ydoc_load_string(&doc, "p.yaml", text, strlen(text), &e) < 0 ||
-		    aqtg_gains_from_yaml(aqtg_ydoc_root(doc), &g, &e) < 0 ||
-		    aqtg_closedloop_create(w.m, w.c, g, &(aqtg_trim_point){ w.x, w.u, w.y }, loops, 1,
-					   NULL, &cl, &e) < 0 || aqtg_closedloop_initial(cl, y0, &e) < 0 ||
-		    aqtg_closedloop_modes(cl, y0, &cm, &e) < 0 ||
-		    aqtg_tune_close(&p, aqtg_closedloop_loop_pid(cl, 0), NULL, 0, &q, &e) < 0 ||
-		    !(tm = aqtg_modes_create(q.n, &e)) || aqtg_modes_run(tm, q.A, &e) < 0) {
-			tap_ok(0, "modes with a proportional bank loop: %s", e.msg);
-		} else {
-			na = eigen_list(cm, a, 128);
-			nb = eigen_list(tm, b, 128);
-			tap_ok(na == nx, "P loop: %zu eigenvalues, the aircraft's states only (%zu)", na,
-			       nx);
-			tap_ok(eigen_gap(a, na, b, nb) < 1e-5,
-			       "  each one of the analytic closure's (gap %.1e)", eigen_gap(a, na, b, nb));
-		}
-		aqtg_gains_destroy(g);
-		aqtg_ydoc_destroy(doc);
+	if (!p.n || aqtg_ydoc_load_string(&doc, "p.yaml", ptext, strlen(ptext), &e) < 0 ||
+	    aqtg_gains_from_yaml(aqtg_ydoc_root(doc), &pg, &e) < 0 ||
+	    bank_loop_both_ways(&w, pg, &p, a, &na, b, &nb, &e) < 0) {
+		tap_ok(0, "modes with a proportional bank loop: %s", p.n ? e.msg : "no plant");
+	} else {
+		tap_ok(na == nx, "P loop: %zu eigenvalues, the aircraft's states only (%zu)", na, nx);
+		tap_ok(eigen_gap(a, na, b, nb) < 1e-5, "  each one of the analytic closure's (gap %.1e)",
+		       eigen_gap(a, na, b, nb));
 	}
+	aqtg_gains_destroy(pg);
+	aqtg_ydoc_destroy(doc);
 	aqtg_closedloop_destroy(cl);
 	aqtg_modes_destroy(cm);
 	aqtg_modes_destroy(om);
-	aqtg_modes_destroy(tm);
 	aqtg_tune_plant_release(&p);
-	aqtg_tune_plant_release(&q);
 	aqtg_tune_lin_release(&L);
 	world_free(&w);
 }
