@@ -614,7 +614,7 @@ static int write_merged(const merge *m, const char *out, int force, aqtg_err *e)
 	aqtg_h5w *w;
 	int rc;
 
-	TRY(aqtg_h5w_create_for_copies(out, force, &w, e));
+	TRY(aqtg_h5w_create(out, force, &w, e));
 	rc = write_root(m, w, e);
 	if (rc == 0 && m->link) {
 		if (!(rel = aqtg_calloc(m->nshards + 1, sizeof *rel)))

@@ -31,6 +31,7 @@
 #include "util/search.h"
 
 #define MAX_ONLY 64
+#define HELD_MAX ((size_t)64 << 20)
 
 typedef aqtg_case_job job;
 
@@ -43,9 +44,14 @@ typedef struct run {
 	size_t njobs, next, finished;
 	/* The writer (the main thread, the only one to call HDF5) writes the
 	 * cases in the plan's order as they are done; a worker takes case i
-	 * only while i < written + window, so that memory holds a few cases'
-	 * recordings however many the plan has. */
+	 * while i < written + window, or while the cases flown and not yet
+	 * written hold fewer than HELD_MAX bytes of recordings, so that memory
+	 * stays bounded however many cases the plan has.  The bytes, not only
+	 * the count: behind a long case the workers fly the short ones after
+	 * it instead of waiting (-j 2 of bench/gen-plan's 2000 cases: 19.4 s
+	 * with the count alone, README "Speed"). */
 	size_t written, window;
+	size_t held;              /* bytes of recordings flown, not yet written */
 	int active;               /* workers still running */
 	pthread_mutex_t lock;
 	pthread_cond_t cv;        /* a case done, written, or a worker gone */
@@ -224,6 +230,12 @@ static void report(run *r, const job *j)
 	fflush(stdout);
 }
 
+/* What a flown case's recording holds until it is written. */
+static size_t recorded_bytes(const job *j)
+{
+	return j->rec ? (aqtg_rec_nsignals(j->rec) + 1) * aqtg_rec_length(j->rec) * sizeof(double) : 0;
+}
+
 static void *worker(void *arg)
 {
 	run *r = arg;
@@ -250,7 +262,8 @@ static void *worker(void *arg)
 		size_t i;
 
 		pthread_mutex_lock(&r->lock);
-		while (r->next < r->njobs && r->next >= r->written + r->window)
+		while (r->next < r->njobs && r->next >= r->written + r->window &&
+		       r->held >= HELD_MAX)
 			pthread_cond_wait(&r->cv, &r->lock);
 		i = r->next < r->njobs ? r->next++ : r->njobs;
 		pthread_mutex_unlock(&r->lock);
@@ -270,6 +283,7 @@ static void *worker(void *arg)
 			r->next = r->njobs;
 		}
 		r->finished++;
+		r->held += recorded_bytes(&r->jobs[i]);
 		report(r, &r->jobs[i]);
 		r->jobs[i].done = 1;
 		pthread_cond_broadcast(&r->cv);
@@ -431,6 +445,7 @@ static int write_cases(run *r, output *o, aqtg_err *e)
 
 	for (size_t i = 0; i < r->njobs; i++) {
 		job *j = &r->jobs[i];
+		size_t bytes;
 		int done;
 
 		pthread_mutex_lock(&r->lock);
@@ -445,8 +460,10 @@ static int write_cases(run *r, output *o, aqtg_err *e)
 			r->next = r->njobs;
 			pthread_mutex_unlock(&r->lock);
 		}
+		bytes = recorded_bytes(j);
 		aqtg_case_release(j);
 		pthread_mutex_lock(&r->lock);
+		r->held -= bytes;
 		r->written++;
 		pthread_cond_broadcast(&r->cv);
 		pthread_mutex_unlock(&r->lock);

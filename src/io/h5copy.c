@@ -258,10 +258,9 @@ static int copy_attr(attrs_ctx *x, hid_t o, const char *name)
 }
 
 /* The attributes of src onto dname of the writer's current group, by name:
- * an open dataset of a file that evicts on close flushes HDF5's cache when
- * closed, and one that H5Ocopy made and that then got attributes cannot be
- * closed at all.  In creation order where tracked, else in name order (as
- * the reader lists them: aqtg_h5_members). */
+ * a dataset that H5Ocopy made and that then got attributes through an open
+ * handle cannot be closed at all.  In creation order where tracked, else in
+ * name order (as the reader lists them: aqtg_h5_members). */
 static int copy_attrs(copy *c, level *l, hid_t src, const char *dname, const char *path,
 		      int (*skip)(const char *name))
 {

@@ -42,7 +42,6 @@ struct aqtg_h5w {
 	frame st[AQTG_H5W_MAX_DEPTH + 1];   /* st[0] is the root group */
 	int depth;                          /* index of the current group */
 	aqtg_publish pub;                   /* the temporary and the final name */
-	int copying;                        /* filled by aqtg_h5_copy_group */
 	int state;
 };
 
@@ -87,10 +86,10 @@ static int h5fail(const aqtg_h5w *w, aqtg_err *e, const char *obj, const char *f
 }
 
 /* Closes the object o written as obj, keeping rc's failure if any, else
- * the close's own: with evict-on-close, closing is when HDF5 writes an
- * object's metadata, so a full or failing disk shows there first, and a
- * close left unchecked would leave the file's cache broken for the next
- * call, whose message ("slist already enabled?") hides the disk's. */
+ * the close's own: a close may be where HDF5's small cache writes metadata
+ * out, so a full or failing disk can show there first, and a close left
+ * unchecked would leave the file's cache broken for the next call, whose
+ * message ("slist already enabled?") hides the disk's. */
 static int close_obj(const aqtg_h5w *w, hid_t o, const char *obj, int rc, aqtg_err *e)
 {
 	if (aqtg_h5_oclose(o) < 0 && rc == 0)
@@ -149,19 +148,18 @@ static int set_group_order(hid_t gcpl)
 	return 0;
 }
 
-/* An object's metadata leaves HDF5's cache when the object is closed: a
- * file written once, case by case, never reads it again, and the cache
- * otherwise grew with the file (19 MB more for 92 cases than for 23).
- * A file filled by aqtg merge's copies instead (h5copy.c) keeps a cache of
- * 64 KiB: there every close that evicts would flush the whole cache, and
- * most of its objects are never opened, so nothing would evict them. */
-static int cache(hid_t fapl, int copying)
+/* A fixed metadata cache of 64 KiB, for a file written once and never
+ * read back: HDF5's own (2 MB, growing to 32 MB) grew with the file (19 MB
+ * more for 92 cases than for 23).  Evicting each object when it is closed
+ * bounded it too, but every such close flushed: the small cache is 10 %
+ * less CPU for the 10,000 small cases of testplans/sweep-phugoid.yaml and
+ * 6 MB less memory (README "Speed"), and aqtg merge's copies, most of
+ * whose objects are never opened and so never closed, need it anyway. */
+static int cache(hid_t fapl)
 {
 #if H5_VERSION_GE(1, 10, 1)
 	H5AC_cache_config_t c;
 
-	if (!copying)
-		return H5Pset_evict_on_close(fapl, 1) < 0 ? -1 : 0;
 	c.version = H5AC__CURR_CACHE_CONFIG_VERSION;
 	if (H5Pget_mdc_config(fapl, &c) < 0)
 		return -1;
@@ -169,7 +167,6 @@ static int cache(hid_t fapl, int copying)
 	return H5Pset_mdc_config(fapl, &c) < 0 ? -1 : 0;
 #else
 	(void)fapl;
-	(void)copying;
 	return 0;
 #endif
 }
@@ -183,7 +180,7 @@ static int open_file(aqtg_h5w *w, aqtg_err *e)
 	fcpl = H5Pcreate(H5P_FILE_CREATE);
 	fapl = H5Pcreate(H5P_FILE_ACCESS);
 	if (fcpl < 0 || fapl < 0 || set_group_order(fcpl) < 0 ||
-	    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0 || cache(fapl, w->copying) < 0) {
+	    H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0 || cache(fapl) < 0) {
 		rc = aqtg_error(e, AQTG_ENOMEM, "%s: cannot set up the HDF5 file properties",
 				w->pub.final);
 		goto out;
@@ -211,8 +208,7 @@ out:
 	return rc;
 }
 
-static int create(const char *final_path, int force, int copying, aqtg_h5w **out,
-		  aqtg_err *e)
+int aqtg_h5w_create(const char *final_path, int force, aqtg_h5w **out, aqtg_err *e)
 {
 	aqtg_h5w *w = NULL;
 	struct stat sb;
@@ -239,7 +235,6 @@ static int create(const char *final_path, int force, int copying, aqtg_h5w **out
 	w->file = H5I_INVALID_HID;
 	for (i = 0; i <= AQTG_H5W_MAX_DEPTH; i++)
 		w->st[i].group = w->st[i].time = H5I_INVALID_HID;
-	w->copying = copying;
 	w->state = W_OPEN;
 	if ((rc = aqtg_publish_begin(&w->pub, final_path, force, "results file", e)) < 0 ||
 	    (rc = open_file(w, e)) < 0)
@@ -257,17 +252,6 @@ const char *aqtg_h5w_temp_path(const aqtg_h5w *w)
 }
 
 /* ---- groups ---- */
-
-int aqtg_h5w_create(const char *final_path, int force, aqtg_h5w **out, aqtg_err *e)
-{
-	return create(final_path, force, 0, out, e);
-}
-
-int aqtg_h5w_create_for_copies(const char *final_path, int force, aqtg_h5w **out,
-			       aqtg_err *e)
-{
-	return create(final_path, force, 1, out, e);
-}
 
 int aqtg_h5w_group_begin(aqtg_h5w *w, const char *name, aqtg_err *e)
 {

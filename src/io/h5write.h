@@ -44,10 +44,6 @@ typedef struct aqtg_h5w aqtg_h5w;
  * caller's, to aqtg_h5w_destroy; on failure *out is NULL.  final_path is
  * copied. */
 int aqtg_h5w_create(const char *final_path, int force, aqtg_h5w **out, aqtg_err *e);
-/* As aqtg_h5w_create, for a file filled mostly by aqtg_h5_copy_group
- * (io/h5copy.h), whose HDF5 cache is set for that. */
-int aqtg_h5w_create_for_copies(const char *final_path, int force, aqtg_h5w **out,
-			       aqtg_err *e);
 
 /* The temporary file's path (the writer's), for messages and tests. */
 const char *aqtg_h5w_temp_path(const aqtg_h5w *w);

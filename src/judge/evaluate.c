@@ -42,7 +42,26 @@ typedef struct series {
 	aqtg_quantity qs, qw;     /* of v and of w */
 	double shift;
 	const aqtg_rec *rec;      /* its events; NULL: the data, which have none */
+	struct osc_memo *memo;    /* the recording's last oscillation; NULL: none kept */
 } series;
+
+/* The oscillation of a recorded signal over a window, kept for the case's
+ * next quantity of the same (a period and its cycles to half amplitude):
+ * the fit is most of a phugoid's judging.  Only the recording's: its
+ * arrays stay put while the case is judged, where the data's columns are
+ * read anew for each quantity. */
+typedef struct osc_memo {
+	const double *v;
+	size_t n;
+	double from, to;
+	aqtg_osc osc;
+	int valid;
+} osc_memo;
+
+static int same_time(double a, double b)
+{
+	return a == b || (isnan(a) && isnan(b));
+}
 
 /* A plan's time on the series' clock, NAN kept. */
 static double at(const series *s, double t)
@@ -69,6 +88,11 @@ static int extract(const item *it, const series *sr, double *value, aqtg_quantit
 		aqtg_osc_opts_init(&o);
 		o.t0 = from;
 		o.t1 = to;
+		if (sr->memo && sr->memo->valid && sr->memo->v == v && sr->memo->n == n &&
+		    same_time(sr->memo->from, from) && same_time(sr->memo->to, to)) {
+			osc = sr->memo->osc;
+			goto fitted;
+		}
 		/* The damped-sinusoid fit costs time in proportion to the samples;
 		 * a phugoid recorded at 50 Hz has a hundred times more than the
 		 * peaks and the fit need, so long records are thinned to about
@@ -95,6 +119,9 @@ static int extract(const item *it, const series *sr, double *value, aqtg_quantit
 		} else {
 			TRY(aqtg_extract_osc(t, v, n, &o, &osc, e));
 		}
+		if (sr->memo)
+			*sr->memo = (osc_memo){ v, n, from, to, osc, 1 };
+fitted:
 		switch (it->q) {
 		case 0: *value = osc.peaks.period; break;
 		case 1: *value = osc.peaks.t_half; break;
@@ -545,7 +572,8 @@ done:
 /* A quantity other than a band: extracted from the recording and, with
  * data:, from the data by the same code, over the same window, which ends
  * where the data say their free response does. */
-static int evaluate(const item *it0, const aqtg_rec *rec, aqtg_eval_result *r, aqtg_err *e)
+static int evaluate(const item *it0, const aqtg_rec *rec, osc_memo *memo, aqtg_eval_result *r,
+		    aqtg_err *e)
 {
 	item it = *it0;
 	double fe = it.csv ? aqtg_ev_free_end(&it) : NAN, value = NAN;
@@ -555,8 +583,10 @@ static int evaluate(const item *it0, const aqtg_rec *rec, aqtg_eval_result *r, a
 
 	if (isfinite(fe))
 		it.to = isnan(it.to) ? fe : fmin(it.to, fe);
-	if ((rc = rec_series(&it, rec, &sm, r)) != 0 ||
-	    (rc = extract(&it, &sm, &value, &q, r, e)) != 0)
+	if ((rc = rec_series(&it, rec, &sm, r)) != 0)
+		return rc;
+	sm.memo = memo;
+	if ((rc = extract(&it, &sm, &value, &q, r, e)) != 0)
 		return rc;
 	if (it.csv) {
 		if ((rc = data_value(&it, &sm, q, r, e)) != 0) {
@@ -601,6 +631,8 @@ void aqtg_evals_run_found(const aqtg_evals *ev, const aqtg_rec *rec,
 			  const char *not_flown_reason, const aqtg_modes *modes,
 			  const aqtg_case_found *found, aqtg_eval_result *out)
 {
+	osc_memo memo = { 0 };
+
 	for (size_t i = 0; ev && i < ev->n; i++) {
 		const item *it = &ev->items[i];
 		aqtg_eval_result *r = &out[i];
@@ -628,7 +660,7 @@ void aqtg_evals_run_found(const aqtg_evals *ev, const aqtg_rec *rec,
 		} else if (it->ex == EX_BAND) {
 			rc = aqtg_ev_band(it, rec, r, &e);
 		} else {
-			rc = evaluate(it, rec, r, &e);
+			rc = evaluate(it, rec, &memo, r, &e);
 		}
 		if (rc == 0)
 			linear_value(it, modes, r);

@@ -101,6 +101,45 @@ static void check_dutch_roll(void)
 	aqtg_modes_destroy(md);
 }
 
+/* Quantities of one signal over two windows, one after the other in the
+ * plan as a period and its cycles are: each its own window's (the fit of
+ * the first kept for the next quantity of the same window only).  The
+ * signal rings at 2.74 s until 14 s, then at 4 s. */
+static void check_osc_windows(void)
+{
+	const double pi = acos(-1.0), T1 = 2.74, T2 = 4.0;
+	aqtg_rec *rec;
+	aqtg_err e;
+	aqtg_ydoc *doc = NULL;
+	aqtg_evals *ev;
+	aqtg_eval_result r[3];
+
+	aqtg_err_clear(&e);
+	aqtg_rec_create(1, &rec, &e);
+	aqtg_rec_set_signal(rec, 0, "beta", "rad", "sideslip", &e);
+	for (int k = 0; k <= 1750; k++) {
+		double t = 0.02 * k, tau = t < 14 ? t - 4 : t - 14, w = 2 * pi / (t < 14 ? T1 : T2);
+		double v = t < 4 ? 0.02 : 0.02 * exp(-0.05 * tau) * cos(w * tau);
+
+		aqtg_rec_append(rec, t, &v, &e);
+	}
+	ev = read("evaluate:\n"
+		  "  - {name: first, extract: oscillation, quantity: period, of: beta, from: 4 s, to: 13.9 s, range: [2 s, 5 s]}\n"
+		  "  - {name: second, extract: oscillation, quantity: period, of: beta, from: 14 s, range: [2 s, 5 s]}\n"
+		  "  - {name: second again, extract: oscillation, quantity: period, of: beta, from: 14 s, range: [2 s, 5 s]}\n",
+		  &doc, &e);
+	if (!tap_ok(ev && aqtg_evals_count(ev) == 3, "two windows: three quantities read"))
+		tap_diag("%s", e.msg);
+	aqtg_evals_run(ev, rec, NULL, NULL, r);
+	tap_near(r[0].value, T1, 0, 2e-3, "the first window's period %.4g s is its own, 2.74 s", r[0].value);
+	tap_near(r[1].value, T2, 0, 2e-3, "the second window's %.4g s is its own, 4 s", r[1].value);
+	tap_ok(r[2].value == r[1].value && !strcmp(r[2].how, r[1].how),
+	       "the same window again: the same period and fit (%s)", r[2].how);
+	aqtg_evals_destroy(ev);
+	aqtg_ydoc_destroy(doc);
+	aqtg_rec_destroy(rec);
+}
+
 /* reported: a quantity shown beside a published value, not judged: its
  * verdict REPORTED with its value and the reference in SI, left out of the
  * case's verdict (PASS with the others passing, NOT EVALUATED when nothing
@@ -708,6 +747,7 @@ int main(void)
 	aqtg_ydoc_destroy(doc);
 	aqtg_rec_destroy(rec);
 	check_dutch_roll();
+	check_osc_windows();
 	check_engine_from();
 	check_reported();
 	check_vmca();
