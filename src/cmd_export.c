@@ -6,13 +6,11 @@
  * judge/csv.h): comma-separated, a header row of name[unit], one row per
  * sample; the values are those of the file, in its SI units, written so that
  * they read back to the same double. */
-#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cmd.h"
 #include "cmd_util.h"
@@ -21,6 +19,7 @@
 #include "io/h5write.h"
 #include "util/files.h"
 #include "util/mem.h"
+#include "util/publish.h"
 
 #define SYNOPSIS "RESULTS.h5 CASE [-o FILE.csv] [--signals A,B,...] [-f]"
 
@@ -206,33 +205,18 @@ static void write_csv(FILE *f, const table *t)
 	}
 }
 
-/* Writes under a temporary name beside out and renames it when complete, so
- * that a failure leaves no half file and an earlier one as it was. */
-static int write_file(const char *out, const table *t, aqtg_err *e)
+/* Published (util/publish.h): a failure leaves no half file, and an earlier
+ * one as it was. */
+static int write_file(const char *out, int force, const table *t, aqtg_err *e)
 {
-	char tmp[4200];
+	aqtg_publish p;
 	FILE *f;
-	int failed;
+	int rc;
 
-	snprintf(tmp, sizeof tmp, "%s.tmp-%ld", out, (long)getpid());
-	if (!(f = fopen(tmp, "w")))
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", tmp, strerror(errno));
+	if ((rc = aqtg_publish_fopen(&p, out, force, "CSV file", &f, e)) < 0)
+		return rc;
 	write_csv(f, t);
-	failed = ferror(f);
-	if (fclose(f) != 0 || failed) {
-		int err = errno;
-
-		unlink(tmp);
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", out,
-				  err ? strerror(err) : "write error");
-	}
-	if (rename(tmp, out) != 0) {
-		int err = errno;
-
-		unlink(tmp);
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", out, strerror(err));
-	}
-	return 0;
+	return aqtg_publish_fclose(&p, f, e);
 }
 
 int aqtg_cmd_export(int argc, char **argv)
@@ -281,7 +265,7 @@ int aqtg_cmd_export(int argc, char **argv)
 	    (rc = header_check(&t, argv[optind], &e)) < 0)
 		goto done;
 	if (out) {
-		rc = write_file(out, &t, &e);
+		rc = write_file(out, force, &t, &e);
 		if (rc == 0 && aqtg_verbosity >= 2)
 			fprintf(stderr, "aqtg export: wrote %s: case %s, %zu signals, %zu rows\n", out,
 				argv[optind + 1], t.ncols - 1, t.cols[0].n);

@@ -20,6 +20,7 @@
 #include "cmd_fit.h"
 #include "cmd_util.h"
 #include "util/mem.h"
+#include "util/publish.h"
 #include "util/search.h"
 
 #define SYNOPSIS "PLAN --params FIT.yaml [-o DIR [--pdf]] [--aircraft DIR] [--hold-out CASE ...] [--cost-only] [-j N] [--evals N] [-f]"
@@ -528,6 +529,7 @@ static int write_output(const opts *o, fitctx *f, const char *acdir, const doubl
 	int use[64];
 	time_t now = time(NULL);
 	FILE *rf;
+	aqtg_publish pub;
 	struct stat sb;
 
 	if (mkdir(o->outdir, 0777) < 0 && stat(o->outdir, &sb) != 0)
@@ -554,11 +556,11 @@ static int write_output(const opts *o, fitctx *f, const char *acdir, const doubl
 				   e)) < 0)
 		return rc;
 	snprintf(rpath, sizeof rpath, "%s/fit-report.txt", o->outdir);
-	if (!(rf = fopen(rpath, "w")))
-		return aqtg_error(e, AQTG_EIO, "cannot write %s", rpath);
-	rc = fputs(rep, rf) < 0;
-	if (fclose(rf) != 0 || rc)
-		return aqtg_error(e, AQTG_EIO, "cannot write %s", rpath);
+	if ((rc = aqtg_publish_fopen(&pub, rpath, 1, "fit report", &rf, e)) < 0)
+		return rc;
+	fputs(rep, rf);
+	if ((rc = aqtg_publish_fclose(&pub, rf, e)) < 0)
+		return rc;
 	if ((rc = fit_write_tex(o, f, name, date, x0, xfin, st, before, after, e)) < 0)
 		return rc;
 	if (aqtg_verbosity > 0)

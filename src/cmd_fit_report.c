@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cmd_fit.h"
+#include "util/publish.h"
 
 counts fit_count(const fitctx *f, const evalr *v, int held)
 {
@@ -126,14 +127,16 @@ int fit_write_readme(const opts *o, const fitctx *f, const char *acdir, const ch
 		     aqtg_err *e)
 {
 	char path[4200];
+	aqtg_publish pub;
 	FILE *fp;
+	int rc;
 	counts cb = fit_count(f, before, 0), ca = fit_count(f, after, 0);
 	counts hb = fit_count(f, before, 1), ha = fit_count(f, after, 1);
 	size_t nf = cb.pass + cb.fail + cb.ne, nh = hb.pass + hb.fail + hb.ne, nu = 0;
 
 	snprintf(path, sizeof path, "%s/README.md", o->outdir);
-	if (!(fp = fopen(path, "w")))
-		return aqtg_error(e, AQTG_EIO, "cannot write %s", path);
+	if ((rc = aqtg_publish_fopen(&pub, path, 1, "README", &fp, e)) < 0)
+		return rc;
 	fprintf(fp, "# %s: %s fitted to the flight tests of %s\n\n", name, acdir,
 		aqtg_plan_name(f->plan));
 	fprintf(fp, "Written by aqtg fit %s on %s (aqtg-fit(5)):\n\n    aqtg fit%s", PACKAGE_VERSION,
@@ -168,7 +171,5 @@ int fit_write_readme(const opts *o, const fitctx *f, const char *acdir, const ch
 			ha.pass);
 	fprintf(fp, "; costs %.4g -> %.4g (held out %.4g -> %.4g).\n", before->data + before->prior,
 		after->data + after->prior, before->held, after->held);
-	if (fclose(fp) != 0)
-		return aqtg_error(e, AQTG_EIO, "cannot write %s", path);
-	return 0;
+	return aqtg_publish_fclose(&pub, fp, e);
 }

@@ -20,6 +20,7 @@
 #include "solve/vmca.h"
 #include "util/files.h"
 #include "util/mem.h"
+#include "util/publish.h"
 #include "util/search.h"
 
 #define KT 0.514444444444444
@@ -391,12 +392,13 @@ typedef struct row {
 
 static int write_csv(const char *path, const sweep *sw, const row *r, size_t n, aqtg_err *e)
 {
-	FILE *f = fopen(path, "w");
+	aqtg_publish p;
+	FILE *f;
 	/* A sweep of ias has its ias in the first column already. */
-	int ias = strcmp(sw->key, "ias") != 0;
+	int ias = strcmp(sw->key, "ias") != 0, rc;
 
-	if (!f)
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write", path);
+	if ((rc = aqtg_publish_fopen(&p, path, 1, "trim map", &f, e)) < 0)
+		return rc;
 	fprintf(f, "%s[%s],converged,residual_max,alpha[deg],theta[deg],elevator[deg],"
 		"throttle[1],gamma[deg],rate_of_climb[ft/min],%swhy\n", sw->key, sw->unit,
 		ias ? "ias[kt]," : "");
@@ -411,9 +413,7 @@ static int write_csv(const char *path, const sweep *sw, const row *r, size_t n, 
 			fputs(*c == '"' ? "\"\"" : (char[2]){ *c, 0 }, f);
 		fprintf(f, "\"\n");
 	}
-	if (fclose(f) != 0)
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write", path);
-	return 0;
+	return aqtg_publish_fclose(&p, f, e);
 }
 
 static int write_h5(const char *path, const aqtg_session *s, const sweep *sw, const row *r,

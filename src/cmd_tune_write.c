@@ -14,6 +14,7 @@
 #include "io/units.h"
 #include "util/files.h"
 #include "util/mem.h"
+#include "util/publish.h"
 
 /* ---- the gains file ---- */
 
@@ -62,12 +63,16 @@ static int design_in_map(const tune *t)
 
 int aqtg_tune_write_gains(const tune *t, const char *path, aqtg_err *e)
 {
-	FILE *f = fopen(path, "w");
+	aqtg_publish p;
+	FILE *f;
 	char date[32];
 	time_t now = time(NULL);
+	int rc;
 
-	if (!f)
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write", path);
+	/* Published: a gains file that a full disk cut short never replaces
+	 * the one the aircraft flies with. */
+	if ((rc = aqtg_publish_fopen(&p, path, 1, "gains file", &f, e)) < 0)
+		return rc;
 	strftime(date, sizeof date, "%Y-%m-%d", gmtime(&now));
 	fprintf(f, "# Autopilot gains of %s identified by aqtg tune (format: aqtg-controllers(5)).\n"
 		"# Written by: %s\n", aqtg_aircraft_name(t->s.ac), t->cmdline);
@@ -112,9 +117,7 @@ int aqtg_tune_write_gains(const tune *t, const char *path, aqtg_err *e)
 			if (l->ok[k])
 				yaml_ev(f, t->pts[k].label, &l->ev[k]);
 	}
-	if (fclose(f) != 0)
-		return aqtg_error(e, AQTG_EIO, "%s: write failed", path);
-	return 0;
+	return aqtg_publish_fclose(&p, f, e);
 }
 
 /* ---- the responses file ---- */

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "util/mem.h"
+#include "util/publish.h"
 
 #define MAX_FILES 32
 #define MAX_EDITS 4096
@@ -61,13 +62,14 @@ static int read_all(const char *path, char **buf, size_t *len, aqtg_err *e)
 
 static int write_all(const char *path, const char *buf, size_t len, aqtg_err *e)
 {
-	FILE *fp = fopen(path, "wb");
+	aqtg_publish p;
+	FILE *fp;
+	int rc;
 
-	if (!fp)
-		return aqtg_error(e, AQTG_EIO, "cannot write %s: %s", path, strerror(errno));
-	if (fwrite(buf, 1, len, fp) != len || fclose(fp) != 0)
-		return aqtg_error(e, AQTG_EIO, "cannot write %s", path);
-	return 0;
+	if ((rc = aqtg_publish_fopen(&p, path, 1, "aircraft file", &fp, e)) < 0)
+		return rc;
+	fwrite(buf, 1, len, fp);   /* a short write is the stream's error */
+	return aqtg_publish_fclose(&p, fp, e);
 }
 
 /* The aircraft folder's files (its top and include/), copied. */

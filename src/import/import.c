@@ -11,6 +11,7 @@
 
 #include "import/supplement.h"
 #include "util/mem.h"
+#include "util/publish.h"
 
 /* --- issues and sources -------------------------------------------------------- */
 
@@ -196,33 +197,23 @@ static int mkdir_p(const char *dir, aqtg_err *e)
 	return 0;
 }
 
-/* Written beside the target and renamed, so that a failed import never
- * leaves half a file where a good one was. */
+/* Published (util/publish.h), so that a failed import never leaves half a
+ * file where a good one was. */
 static int write_file(aqtg_imp *m, const char *rel, const char *header, const aqtg_yw *root,
 		      aqtg_err *e)
 {
-	char path[4096], tmp[4200];
-
-	if (strlen(m->o->outdir) + strlen(rel) + 6 > sizeof path)
-		return aqtg_error(e, AQTG_EINPUT, "%s: path too long", m->o->outdir);
+	char path[4096];
+	aqtg_publish p;
 	FILE *f;
 	int rc;
 
+	if (strlen(m->o->outdir) + strlen(rel) + 6 > sizeof path)
+		return aqtg_error(e, AQTG_EINPUT, "%s: path too long", m->o->outdir);
 	snprintf(path, sizeof path, "%s/%s", m->o->outdir, rel);
-	snprintf(tmp, sizeof tmp, "%s.tmp", path);
-	f = fopen(tmp, "w");
-	if (!f)
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", tmp, strerror(errno));
-	rc = aqtg_yw_write(f, header, root);
-	if (fclose(f) || rc) {
-		unlink(tmp);
-		return aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", tmp, strerror(errno));
-	}
-	if (rename(tmp, path)) {
-		unlink(tmp);
-		return aqtg_error(e, AQTG_EIO, "%s: cannot rename: %s", path, strerror(errno));
-	}
-	return 0;
+	if ((rc = aqtg_publish_fopen(&p, path, 1, "aircraft file", &f, e)) < 0)
+		return rc;
+	aqtg_yw_write(f, header, root);   /* its failure is the stream's: fclose says */
+	return aqtg_publish_fclose(&p, f, e);
 }
 
 static void basename_of(const char *path, char *out, size_t len);

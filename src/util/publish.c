@@ -17,6 +17,23 @@
 
 static unsigned tmp_seq;  /* tells apart two writers of one process */
 
+static FILE *fopen_excl(const char *path)
+{
+	int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+	FILE *f;
+
+	if (fd < 0)
+		return NULL;
+	if (!(f = fdopen(fd, "w"))) {
+		int err = errno;
+
+		close(fd);
+		unlink(path);
+		errno = err;
+	}
+	return f;
+}
+
 /* This machine's name as it goes into a temporary name: a folder shared
  * between machines (a cluster's) then holds temporaries whose process id
  * means something only on the machine that wrote them. */
@@ -240,4 +257,47 @@ void aqtg_publish_release(aqtg_publish *p)
 	aqtg_free(p->tmp);
 	aqtg_free(p->dir);
 	p->final = p->tmp = p->dir = NULL;
+}
+
+int aqtg_publish_fopen(aqtg_publish *p, const char *final, int force, const char *what,
+		       FILE **f, aqtg_err *e)
+{
+	int rc;
+
+	*f = NULL;
+	if ((rc = aqtg_publish_begin(p, final, force, what, e)) < 0) {
+		aqtg_publish_drop(p, NULL);
+		aqtg_publish_release(p);
+		return rc;
+	}
+	/* Exclusive: the name is this process's own, the stale one removed. */
+	if (!(*f = fopen_excl(p->tmp))) {
+		rc = aqtg_error(e, AQTG_EIO, "%s: cannot create the temporary file %s: %s",
+				p->final, p->tmp, strerror(errno));
+		aqtg_publish_drop(p, NULL);
+		aqtg_publish_release(p);
+		return rc;
+	}
+	aqtg_publish_created(p);
+	return 0;
+}
+
+int aqtg_publish_fclose(aqtg_publish *p, FILE *f, aqtg_err *e)
+{
+	/* errno as the failed write left it, unless the close fails too. */
+	int failed = ferror(f), err = errno, rc;
+
+	if (fclose(f) != 0 && !failed) {
+		failed = 1;
+		err = errno;
+	}
+	if (failed) {
+		rc = aqtg_error(e, AQTG_EIO, "%s: cannot write: %s", p->final,
+				err ? strerror(err) : "write error");
+		aqtg_publish_drop(p, NULL);
+	} else {
+		rc = aqtg_publish_commit(p, e);
+	}
+	aqtg_publish_release(p);
+	return rc;
 }

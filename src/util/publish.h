@@ -8,6 +8,8 @@
 #ifndef AQTG_PUBLISH_H
 #define AQTG_PUBLISH_H
 
+#include <stdio.h>
+
 #include "util/error.h"
 
 typedef struct aqtg_publish {
@@ -43,5 +45,14 @@ int aqtg_publish_drop(aqtg_publish *p, aqtg_err *e);
 
 /* Frees p's names (after a commit, a drop or a failed begin). */
 void aqtg_publish_release(aqtg_publish *p);
+
+/* A text file published so: begins p and opens its temporary for writing
+ * in *f.  On failure nothing is left to release or close. */
+int aqtg_publish_fopen(aqtg_publish *p, const char *final, int force, const char *what,
+		       FILE **f, aqtg_err *e);
+
+/* Closes f and, if every write to it succeeded, commits p, else drops it
+ * with an error naming the final file; releases p either way. */
+int aqtg_publish_fclose(aqtg_publish *p, FILE *f, aqtg_err *e);
 
 #endif

@@ -77,6 +77,37 @@ if [ "$(id -u)" = 0 ] && mkdir "$tmp/tmpfs" &&
 		*) not_ok "  the error: $out" ;; esac
 	check "  the first file is as it was" [ "$(cksum < "$mnt/small.h5")" = "$before" ]
 	check "  no temporary file is left" [ -z "$(temporaries "$mnt")" ]
+	umount "$mnt"
+	mnt=
+
+	# The text files that replace earlier ones, written through stdio,
+	# which the shim cannot reach (an exported case here; a trim map,
+	# aqtg tune's gains and aqtg import's files are written the same way,
+	# util/publish.h): the earlier file stays as it was.
+	"$AQTG" -q export "$tmp/out/small.h5" phugoid -o "$tmp/phugoid.csv"
+	csize=$(wc -c < "$tmp/phugoid.csv")
+	mount -t tmpfs -o size=$((csize * 3 / 2)) tmpfs "$tmp/tmpfs" && mnt=$tmp/tmpfs
+	cp "$tmp/phugoid.csv" "$mnt/phugoid.csv"
+	run_aqtg -q export "$tmp/out/small.h5" phugoid -o "$mnt/phugoid.csv" --force
+	check "export to a tmpfs of 1.5 CSV files ($csize bytes): exit 3 ($rc)" [ "$rc" -eq 3 ]
+	case "$out" in *"$mnt/phugoid.csv: "*"No space left on device"*)
+		ok "  the error names the CSV file and the reason" ;;
+		*) not_ok "  the error: $out" ;; esac
+	check "  the earlier CSV file is as it was" cmp -s "$tmp/phugoid.csv" "$mnt/phugoid.csv"
+	check "  no temporary file is left" [ -z "$(temporaries "$mnt")" ]
+	umount "$mnt"
+	mnt=
+
+	# A trim map of 3 rows in a tmpfs of one page, then one of 81 rows,
+	# which does not fit: written in place, the 3 rows were lost to a
+	# part of the 81.
+	mount -t tmpfs -o size=4096 tmpfs "$tmp/tmpfs" && mnt=$tmp/tmpfs
+	"$AQTG" -q trim "$top_srcdir/aircraft/pa34" climb --sweep ias=90:110:10 -o "$mnt/map.csv" >/dev/null
+	cp "$mnt/map.csv" "$tmp/map.csv"
+	run_aqtg -q trim "$top_srcdir/aircraft/pa34" climb --sweep ias=70:150:1 -o "$mnt/map.csv"
+	check "a trim map of 81 rows over one of 3 in a tmpfs of one page: exit 3 ($rc)" [ "$rc" -eq 3 ]
+	check "  the map of 3 rows is as it was" cmp -s "$tmp/map.csv" "$mnt/map.csv"
+	check "  no temporary file is left" [ -z "$(temporaries "$mnt")" ]
 else
 	skip "a full tmpfs" "needs root and mount"
 fi
