@@ -50,9 +50,16 @@ figures() {
 	done
 	m=$(best "$a" -q merge "$d/merged.h5" "$d"/shards/*.h5 --force)
 	merge=$(echo "$m" | cut -d' ' -f1)
+	# Each from the same state of the page cache: the 3 GB that -j 1 wrote,
+	# left beside, cost the -j 2 run's writer the kernel's time to make
+	# room (this machine, after -j 1's 16.5 s: -j 2 17.9 s with 9.7 s in
+	# the kernel, 14.1 s with 3.7 s once the file is removed).
+	sync
 	j1=$(repeats=1 best "$a" -q run "$tmp/big.yaml" -o "$d/j1" -j 1 --force | cut -d' ' -f1)
+	rm -rf "$d/j1"
+	sync
 	j2=$(repeats=1 best "$a" -q run "$tmp/big.yaml" -o "$d/j2" -j 2 --force | cut -d' ' -f1)
-	rm -rf "$d/j1" "$d/j2"
+	rm -rf "$d/j2"
 	"$a" -q run "$tmp/small.yaml" -o "$d/small" -j 2 --force > /dev/null 2>&1
 	size=$(wc -c < "$d/small/$sname.h5")
 	samples=$("$py" - "$d/small/$sname.h5" <<'P'
