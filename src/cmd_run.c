@@ -48,8 +48,7 @@ typedef struct run {
 	 * written hold fewer than HELD_MAX bytes of recordings, so that memory
 	 * stays bounded however many cases the plan has.  The bytes, not only
 	 * the count: behind a long case the workers fly the short ones after
-	 * it instead of waiting (-j 2 of bench/gen-plan's 2000 cases: 19.4 s
-	 * with the count alone, README "Speed"). */
+	 * it instead of waiting for the writer (README "Speed"). */
 	size_t written, window;
 	size_t held;              /* bytes of recordings flown, not yet written */
 	int active;               /* workers still running */
