@@ -29,8 +29,8 @@ src_libaqtg_a_SOURCES = \
 	src/model/propulsion.c src/model/propulsion.h \
 	src/model/model.c src/model/model.h \
 	src/fly/record.c src/fly/record.h \
-	src/fly/results.c src/fly/results.h \
-	src/fly/plan.c src/fly/plan.h src/fly/planbind.c src/fly/planbind.h \
+	src/qtg/results.c src/qtg/results.h \
+	src/qtg/plan.c src/qtg/plan.h src/qtg/planbind.c src/qtg/planbind.h \
 	src/fly/fly.c src/fly/fly.h \
 	src/judge/evaluate.c src/judge/evaluate.h src/judge/evaluate_impl.h \
 	src/judge/evaluate_read.c src/judge/evaluate_data.c \

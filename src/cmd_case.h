@@ -9,8 +9,8 @@
 
 #include "cmd_trim.h"
 #include "fly/fly.h"
-#include "fly/plan.h"
-#include "fly/results.h"
+#include "qtg/plan.h"
+#include "qtg/results.h"
 #include "judge/provenance.h"
 
 typedef struct aqtg_case_job {

@@ -11,7 +11,7 @@
 #include "cmd.h"
 #include "cmd_trim.h"
 #include "cmd_util.h"
-#include "fly/results.h"
+#include "qtg/results.h"
 #include "io/h5write.h"
 #include "solve/linearize.h"
 #include "solve/modes.h"

@@ -17,7 +17,7 @@
 
 #include "cmd.h"
 #include "cmd_util.h"
-#include "fly/results.h"
+#include "qtg/results.h"
 #include "io/h5copy.h"
 #include "io/h5read.h"
 #include "io/h5results.h"

@@ -6,7 +6,7 @@
 
 #include "fly/controller.h"
 #include "fly/device.h"
-#include "fly/plan.h"
+#include "qtg/plan.h"
 #include "ident/ident.h"
 #include "judge/library.h"
 #include "model/aircraft.h"

@@ -71,6 +71,13 @@ int aqtg_closedloop_create(const aqtg_model *m, const aqtg_controllers *c, const
 			   aqtg_err *e);
 void aqtg_closedloop_destroy(aqtg_closedloop *cl);   /* accepts NULL */
 
+/* Every gains entry of g is for a loop of c, and every loop of c that has
+ * gains binds to m alone at trim (its measure, limits, units); a loop
+ * without gains is refused only where a case flies it.  0 or AQTG_EINPUT
+ * naming the file position. */
+int aqtg_closedloop_check_gains(const aqtg_model *m, const aqtg_controllers *c,
+				const aqtg_gains *g, const aqtg_trim_point *trim, aqtg_err *e);
+
 /* The augmented state: its size, and each element's name and SI unit. */
 size_t aqtg_closedloop_size(const aqtg_closedloop *cl);
 const char *aqtg_closedloop_state_name(const aqtg_closedloop *cl, size_t i);

@@ -790,3 +790,44 @@ void aqtg_closedloop_destroy(aqtg_closedloop *cl)
 	aqtg_free(cl->state_units);
 	aqtg_free(cl);
 }
+
+int aqtg_closedloop_check_gains(const aqtg_model *m, const aqtg_controllers *c,
+				const aqtg_gains *g, const aqtg_trim_point *trim, aqtg_err *e)
+{
+	int rc;
+
+	for (size_t i = 0; g && i < g->nloops; i++) {
+		const aqtg_gain_def *gd = &g->loops[i];
+
+		if (aqtg_controllers_find(c, gd->loop) < 0) {
+			char list[512];
+			size_t pos = 0;
+
+			list[0] = '\0';
+			for (size_t k = 0; c && k < c->nloops && pos < sizeof list; k++)
+				pos += (size_t)snprintf(list + pos, sizeof list - pos, "%s%s",
+							k ? ", " : "", c->loops[k].name);
+			return aqtg_error(e, AQTG_EINPUT, "%s: gains for a loop '%s' that the "
+					  "controllers do not define (they define: %s)", gd->where,
+					  gd->loop, list);
+		}
+	}
+	for (size_t i = 0; c && i < c->nloops; i++) {
+		const aqtg_loop_def *l = &c->loops[i];
+		const char *name = l->name;
+		int has = 0;
+
+		for (size_t k = 0; g && k < g->nloops && !has; k++)
+			has = !strcmp(g->loops[k].loop, name);
+		if (has) {
+			aqtg_closedloop *cl = NULL;
+
+			rc = aqtg_closedloop_create(m, c, g, trim, &name, 1, NULL, &cl, e);
+			aqtg_closedloop_destroy(cl);
+			if (rc < 0)
+				return aqtg_y_msg_has_position(e->msg) ? rc :
+				       aqtg_error_wrap(e, "%s", l->where);
+		}
+	}
+	return 0;
+}

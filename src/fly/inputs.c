@@ -464,3 +464,23 @@ const char *aqtg_case_inputs_event_name(const aqtg_case_inputs *ci, size_t i)
 {
 	return ci->events[i].name;
 }
+
+int aqtg_case_inputs_check_times(const aqtg_case_inputs *ci, double duration, aqtg_err *e)
+{
+	for (size_t i = 0; ci && i < ci->ninputs; i++) {
+		const aqtg_input_def *d = &ci->inputs[i];
+
+		if (!d->on && d->at >= duration)
+			return aqtg_error(e, AQTG_EINPUT, "%s: at %g s, which is not before the "
+					  "case's end at %g s (its duration)", d->where, d->at,
+					  duration);
+	}
+	for (size_t i = 0; ci && i < ci->nevents; i++) {
+		const aqtg_event_def *d = &ci->events[i];
+
+		if (d->cond == AQTG_COND_TIME && d->at > duration)
+			return aqtg_error(e, AQTG_EINPUT, "%s: at %g s, after the case's end at %g s "
+					  "(its duration)", d->where, d->at, duration);
+	}
+	return 0;
+}

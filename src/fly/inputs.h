@@ -48,6 +48,10 @@ int aqtg_case_inputs_create_empty(aqtg_case_inputs **out, aqtg_err *e);
 void aqtg_case_inputs_destroy(aqtg_case_inputs *ci);   /* accepts NULL */
 
 size_t aqtg_case_inputs_ninputs(const aqtg_case_inputs *ci);
+/* Every input and timed event of ci (NULL: none) inside a case of duration
+ * s: one scheduled after the end would be dropped without a word.  0 or
+ * AQTG_EINPUT naming the input's file position. */
+int aqtg_case_inputs_check_times(const aqtg_case_inputs *ci, double duration, aqtg_err *e);
 size_t aqtg_case_inputs_nevents(const aqtg_case_inputs *ci);
 const char *aqtg_case_inputs_event_name(const aqtg_case_inputs *ci, size_t i);
 

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "fly/results.h"
+#include "qtg/results.h"
 #include "io/h5read.h"
 #include "io/h5write.h"
 #include "tap.h"

@@ -1,6 +1,6 @@
 /* SPDX-FileCopyrightText: 2026 The aqtg developers
  * SPDX-License-Identifier: GPL-2.0-or-later */
-#include "fly/plan.h"
+#include "qtg/plan.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +13,7 @@
 #include "io/units.h"
 #include "judge/library.h"
 #include "fly/envelope.h"
-#include "fly/planbind.h"
+#include "qtg/planbind.h"
 #include "model/aircraft.h"
 #include "model/model.h"
 #include "solve/conditions.h"

@@ -1,6 +1,6 @@
 /* SPDX-FileCopyrightText: 2026 The aqtg developers
  * SPDX-License-Identifier: GPL-2.0-or-later */
-#include "fly/results.h"
+#include "qtg/results.h"
 
 #include <math.h>
 #include <stddef.h>

@@ -7,7 +7,7 @@
 #define AQTG_PLANBIND_H
 
 #include "fly/controller.h"
-#include "fly/plan.h"
+#include "qtg/plan.h"
 #include "model/model.h"
 #include "solve/conditions.h"
 #include "solve/trim.h"

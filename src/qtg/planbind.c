@@ -4,7 +4,7 @@
  * run would refuse case by case (a flap setting, a loop's measure, limits or
  * gains, an input's name, size or time) is refused here, when the plan is
  * loaded, so that a plan aqtg check accepts is one aqtg run flies. */
-#include "fly/planbind.h"
+#include "qtg/planbind.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,7 +12,7 @@
 
 #include "fly/closedloop.h"
 #include "fly/fly.h"
-#include "fly/fly_impl.h"
+#include "fly/inputs.h"
 #include "util/mem.h"
 
 #define TRY(x) do { if ((rc = (x)) < 0) return rc; } while (0)
@@ -128,71 +128,10 @@ static int bind_evals(const aqtg_plan_binder *b, const aqtg_plan_case *pc,
 	return rc;
 }
 
-/* Every gains entry is for a loop of the controllers, and every loop that
- * has gains binds to the model alone (its measure, limits, units); a loop
- * without gains is refused only where a case flies it. */
 int aqtg_plan_binder_check_loops(const aqtg_plan_binder *b, aqtg_err *e)
 {
-	int rc;
-
-	for (size_t i = 0; b->g && i < b->g->nloops; i++) {
-		const aqtg_gain_def *gd = &b->g->loops[i];
-
-		if (aqtg_controllers_find(b->c, gd->loop) < 0) {
-			char list[512];
-			size_t pos = 0;
-
-			list[0] = '\0';
-			for (size_t k = 0; k < b->c->nloops && pos < sizeof list; k++)
-				pos += (size_t)snprintf(list + pos, sizeof list - pos, "%s%s",
-							k ? ", " : "", b->c->loops[k].name);
-			return aqtg_error(e, AQTG_EINPUT, "%s: gains for a loop '%s' that the "
-					  "controllers do not define (they define: %s)", gd->where,
-					  gd->loop, list);
-		}
-	}
-	for (size_t i = 0; b->c && i < b->c->nloops; i++) {
-		const aqtg_loop_def *l = &b->c->loops[i];
-		const char *name = l->name;
-		int has = 0;
-
-		for (size_t k = 0; b->g && k < b->g->nloops && !has; k++)
-			has = !strcmp(b->g->loops[k].loop, name);
-		if (has) {
-			aqtg_closedloop *cl = NULL;
-
-			rc = bind(b, &name, 1, NULL, &cl, e);
-			aqtg_closedloop_destroy(cl);
-			if (rc < 0)
-				return aqtg_y_msg_has_position(e->msg) ? rc :
-				       aqtg_error_wrap(e, "%s", l->where);
-		}
-	}
-	return 0;
-}
-
-/* Inputs and timed events inside the case: one scheduled after its end
- * would be dropped without a word. */
-static int check_times(const aqtg_plan_case *pc, aqtg_err *e)
-{
-	const aqtg_case_inputs *ci = pc->inputs;
-
-	for (size_t i = 0; ci && i < ci->ninputs; i++) {
-		const aqtg_input_def *d = &ci->inputs[i];
-
-		if (!d->on && d->at >= pc->duration)
-			return aqtg_error(e, AQTG_EINPUT, "%s: at %g s, which is not before the "
-					  "case's end at %g s (its duration)", d->where, d->at,
-					  pc->duration);
-	}
-	for (size_t i = 0; ci && i < ci->nevents; i++) {
-		const aqtg_event_def *d = &ci->events[i];
-
-		if (d->cond == AQTG_COND_TIME && d->at > pc->duration)
-			return aqtg_error(e, AQTG_EINPUT, "%s: at %g s, after the case's end at %g s "
-					  "(its duration)", d->where, d->at, pc->duration);
-	}
-	return 0;
+	return aqtg_closedloop_check_gains(b->m, b->c, b->g,
+					   &(aqtg_trim_point){ b->x, b->u, b->y }, e);
 }
 
 int aqtg_plan_binder_check_case(const aqtg_plan_binder *b, const aqtg_plan_case *pc,
@@ -213,7 +152,7 @@ int aqtg_plan_binder_check_case(const aqtg_plan_binder *b, const aqtg_plan_case 
 	if (!aqtg_trim_kind_unavailable(kind) &&
 	    (rc = aqtg_trim_kind_apply(kind, b->m, b->t, x, u, aqtg_condition_param, cd, e)) < 0)
 		goto done;
-	if ((rc = check_times(pc, e)) < 0)
+	if ((rc = aqtg_case_inputs_check_times(pc->inputs, pc->duration, e)) < 0)
 		goto done;
 	if ((rc = bind(b, pc->loops, pc->nloops, pc->inputs, &cl, e)) == 0)
 		rc = bind_evals(b, pc, cl, e);
