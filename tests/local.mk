@@ -84,6 +84,9 @@ TESTS += tests/unit/test_record
 check_PROGRAMS += tests/unit/test_results
 tests_unit_test_results_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/test_results
+check_PROGRAMS += tests/unit/test_publish
+tests_unit_test_publish_LDADD = $(TEST_LDADD)
+TESTS += tests/unit/test_publish
 
 check_PROGRAMS += tests/unit/test_evaluate
 tests_unit_test_evaluate_LDADD = $(TEST_LDADD)
