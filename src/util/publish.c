@@ -265,15 +265,12 @@ int aqtg_publish_fopen(aqtg_publish *p, const char *final, int force, const char
 	int rc;
 
 	*f = NULL;
-	if ((rc = aqtg_publish_begin(p, final, force, what, e)) < 0) {
-		aqtg_publish_drop(p, NULL);
-		aqtg_publish_release(p);
-		return rc;
-	}
+	rc = aqtg_publish_begin(p, final, force, what, e);
 	/* Exclusive: the name is this process's own, the stale one removed. */
-	if (!(*f = fopen_excl(p->tmp))) {
+	if (rc == 0 && !(*f = fopen_excl(p->tmp)))
 		rc = aqtg_error(e, AQTG_EIO, "%s: cannot create the temporary file %s: %s",
 				p->final, p->tmp, strerror(errno));
+	if (rc < 0) {
 		aqtg_publish_drop(p, NULL);
 		aqtg_publish_release(p);
 		return rc;
