@@ -9,9 +9,9 @@
 
 #include "cmd_trim.h"
 #include "fly/fly.h"
+#include "judge/provenance.h"
 #include "qtg/plan.h"
 #include "qtg/results.h"
-#include "judge/provenance.h"
 
 typedef struct aqtg_case_job {
 	const aqtg_plan_case *pc;

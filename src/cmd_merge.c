@@ -17,11 +17,11 @@
 
 #include "cmd.h"
 #include "cmd_util.h"
-#include "qtg/results.h"
 #include "io/h5copy.h"
 #include "io/h5read.h"
 #include "io/h5results.h"
 #include "io/h5write.h"
+#include "qtg/results.h"
 #include "util/files.h"
 #include "util/mem.h"
 

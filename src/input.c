@@ -6,10 +6,10 @@
 
 #include "fly/controller.h"
 #include "fly/device.h"
-#include "qtg/plan.h"
 #include "ident/ident.h"
 #include "judge/library.h"
 #include "model/aircraft.h"
+#include "qtg/plan.h"
 #include "solve/conditions.h"
 #include "solve/trimkind.h"
 

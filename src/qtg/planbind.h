@@ -7,8 +7,8 @@
 #define AQTG_PLANBIND_H
 
 #include "fly/controller.h"
-#include "qtg/plan.h"
 #include "model/model.h"
+#include "qtg/plan.h"
 #include "solve/conditions.h"
 #include "solve/trim.h"
 #include "solve/trimkind.h"

@@ -8,9 +8,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "qtg/results.h"
 #include "io/h5read.h"
 #include "io/h5write.h"
+#include "qtg/results.h"
 #include "tap.h"
 
 /* More cases than the writer once kept in its root summary (1024) and more
