@@ -87,7 +87,8 @@ static void walk(aqtg_assumptions *as, const aqtg_ynode *n)
 		if (notes && notes->type == AQTG_Y_SCALAR) {
 			add(as, n, notes->str, "ASSUMPTION");
 			add(as, n, notes->str, "UNSURE");
-			/* the hinge moments' estimated geometry */
+			/* a number whose source is not known (the hinge
+			 * moments' estimated tail geometry, for one) */
 			add(as, n, notes->str, "NOT TRACED");
 		}
 	}
