@@ -21,6 +21,25 @@ fi
 # num KEY: the number of "KEY": in the JSON of the trim (its first occurrence).
 num() { grep -o "\"$1\": [-0-9.e+]*" "$tmp/trim.json" | head -n 1 | sed 's/.*: //'; }
 
+# level_conditions DIR AIRCRAFT SOURCE [PROPELLER]: DIR/conditions.yaml
+# with the condition level of JSBSim's trims: level, ISA, 4000 ft, flaps
+# up, at the propeller lever PROPELLER when given.
+level_conditions() {
+	cat >"$1/conditions.yaml" <<EOF
+kind: conditions
+aircraft: $2
+source: "$3"
+conditions:
+  level:
+    trim: level
+    altitude: 4000 ft
+    ias: 90 kt
+    flaps: UP
+    gamma: 0 deg
+EOF
+	[ -z "${4:-}" ] || echo "    propeller: $4" >>"$1/conditions.yaml"
+}
+
 # versus LABEL REF A E T R F BA BE BT BR BF: the trim in $tmp/trim.json
 # against the row REF of a JSBSim trims file, whose columns A, E, T, R, F
 # hold alpha and elevator in deg, the throttle, the rpm and the thrust in
@@ -48,19 +67,7 @@ for a in c182 c172x; do
 	# JSBSim's propeller lever (fcs/advance-cmd-norm) starts at 0, and its
 	# trim leaves it there: the c182's governor then asks for minrpm, the
 	# blades go to maxpitch and the rpm follows the power.
-	cat >"$tmp/$a/conditions.yaml" <<EOF
-kind: conditions
-aircraft: $a
-source: "tests/data/jsbsim/trims.csv: JSBSim's full trim, level, ISA, 4000 ft, default loading, mixture full rich"
-conditions:
-  level:
-    trim: level
-    altitude: 4000 ft
-    ias: 90 kt
-    flaps: UP
-    gamma: 0 deg
-    propeller: 0
-EOF
+	level_conditions "$tmp/$a" "$a" "tests/data/jsbsim/trims.csv: JSBSim's full trim, level, ISA, 4000 ft, default loading, mixture full rich" 0
 	for v in 70 90 110; do
 		ref=$(grep "^$a,$v," "$data/trims.csv")
 		"$AQTG" trim "$tmp/$a" level --kinds "$kinds" --set ias=${v}kt --json >"$tmp/trim.json" 2>"$tmp/trim.err" && rc=0 || rc=$?
@@ -81,18 +88,7 @@ done
 g_jsb=$(jsbsim_gravity 4000)
 mkdir -p "$tmp/c172p"
 cp -R "$top_srcdir/aircraft/c172p/." "$tmp/c172p/"
-cat >"$tmp/c172p/conditions.yaml" <<EOF
-kind: conditions
-aircraft: c172p
-source: "tests/data/jsbsim/trims-c172p.csv: JSBSim's full trim, level, ISA, 4000 ft, default loading, mixture full rich"
-conditions:
-  level:
-    trim: level
-    altitude: 4000 ft
-    ias: 90 kt
-    flaps: UP
-    gamma: 0 deg
-EOF
+level_conditions "$tmp/c172p" c172p "tests/data/jsbsim/trims-c172p.csv: JSBSim's full trim, level, ISA, 4000 ft, default loading, mixture full rich"
 for v in 70 90 110; do
 	ref=$(grep "^c172p,$v," "$data/trims-c172p.csv")
 	w=$(echo "$ref" | cut -d, -f10)
@@ -129,19 +125,7 @@ jcase() {
 	a=$1 v=$2 prop=$3 want=$4 words=${5:-}
 	[ -d "$tmp/j-$a" ] ||
 		"$AQTG" -q import jsbsim "$data/aircraft/$a/$a.xml" -o "$tmp/j-$a" --root "$data" 2>/dev/null
-	cat >"$tmp/j-$a/conditions.yaml" <<EOF
-kind: conditions
-aircraft: $a
-source: "JSBSim's trim's conditions (tests/data/jsbsim/trims.csv): level, ISA, 4000 ft, default loading, mixture full rich"
-conditions:
-  level:
-    trim: level
-    altitude: 4000 ft
-    ias: 90 kt
-    flaps: UP
-    gamma: 0 deg
-    propeller: $prop
-EOF
+	level_conditions "$tmp/j-$a" "$a" "JSBSim's trim's conditions (tests/data/jsbsim/trims.csv): level, ISA, 4000 ft, default loading, mixture full rich" "$prop"
 	"$AQTG" trim "$tmp/j-$a" level --kinds "$kinds" --set ias=${v}kt --json >"$tmp/j.json" 2>/dev/null && rc=0 || rc=$?
 	conv=$(grep -o '"converged": [a-z]*' "$tmp/j.json" | sed 's/.*: //')
 	res=$(jnum residual_max) tol=$(jnum tolerance) col=$(jnum column) whl=$(jnum wheel)
